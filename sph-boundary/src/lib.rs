@@ -29,6 +29,7 @@
 mod dbc;
 mod mdbc;
 mod model;
+pub mod motion;
 mod small_system;
 mod walls;
 

@@ -7,6 +7,7 @@ use crate::body_force::{BodyForce, Gravity, NoBodyForce};
 use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, Setup, ViscosityKind};
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
+use crate::checkpoint::CheckpointError;
 use crate::error::SolverError;
 use crate::integrate::StepReport;
 use crate::params::Params;
@@ -34,6 +35,10 @@ pub trait Simulation: Send {
     fn active_fluid(&self) -> usize;
     /// The monomorphised combination, e.g. `2D WendlandC2 Fourtakas DBC artificial gravity`.
     fn describe(&self) -> String;
+    /// The complete state as bytes (a checkpoint; see [`Solver::save_state`]).
+    fn save_state(&self) -> Vec<u8>;
+    /// Restores a checkpoint of the same case; the run then continues bitwise identically.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), CheckpointError>;
 }
 
 impl<V, K, D, B, Vi, G> Simulation for Solver<V, K, D, B, Vi, G>
@@ -62,6 +67,14 @@ where
     }
     fn active_fluid(&self) -> usize {
         self.fluid().n_active
+    }
+    fn save_state(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        Solver::save_state(self, &mut out);
+        out
+    }
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), CheckpointError> {
+        Solver::restore_state(self, bytes)
     }
     fn describe(&self) -> String {
         format!(
@@ -99,7 +112,7 @@ fn with_kernel<V: Vector<Real = f64>>(s: &Setup) -> Result<Box<dyn Simulation>, 
 
 fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup) -> Result<Box<dyn Simulation>, SolverError> {
     let d = &s.case.ddt;
-    let policy = d.policy();
+    let policy = d.policy(&s.case.boundary);
     let delta = d.delta();
     if delta == 0.0 {
         return with_walls::<V, K, _>(s, NoDiffusion);
@@ -199,7 +212,7 @@ where
     Vi: Viscosity<V>,
     G: BodyForce<V>,
 {
-    Ok(Box::new(Solver::<V, K, D, B, Vi, G>::new(
+    let mut solver = Solver::<V, K, D, B, Vi, G>::new(
         params_of::<V>(s),
         ddt,
         walls,
@@ -207,7 +220,10 @@ where
         body,
         fluid_of(s),
         walls_of(s),
-    )?))
+    )?;
+    solver.set_wall_motion(s.wall_groups.iter().map(|g| g.motion.clone()).collect())?;
+    solver.set_damping(s.case.damping.clone());
+    Ok(Box::new(solver))
 }
 
 /// The solver constants of a case.
@@ -249,7 +265,10 @@ pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
         p.fluid_pos.len() as u32,
     );
     if p.wall_normal.len() == p.wall_pos.len() {
-        w.normal = p.wall_normal.iter().map(|x| V::from_f64_slice(x)).collect();
+        w.set_normals(p.wall_normal.iter().map(|x| V::from_f64_slice(x)).collect());
+    }
+    if p.wall_group.len() == p.wall_pos.len() {
+        w.group = p.wall_group.iter().map(|&g| g as u32).collect();
     }
     w
 }

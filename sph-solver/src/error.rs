@@ -63,4 +63,11 @@ pub enum SolverError {
         /// The grid's error.
         source: sph_neighbors::GridError,
     },
+    /// The solver was given inconsistent inputs (a programming error in the caller, not a case
+    /// file error).
+    #[error("solver setup: {reason}")]
+    Setup {
+        /// What is inconsistent.
+        reason: String,
+    },
 }

@@ -38,9 +38,14 @@ where
             Integrator::Symplectic => self.step_symplectic()?,
             Integrator::Verlet => self.step_verlet()?,
         };
+        if !self.damping.is_empty() {
+            self.apply_damping(dt.to_f64());
+        }
         self.time += dt.to_f64();
         self.step += 1;
         self.last_dt = dt.to_f64();
+        // moving walls end the step where the motion law puts them at the new time
+        self.move_walls(self.time)?;
         self.check_state()?;
         self.sort_fluid()?;
         if self.fluid.n_active == 0 {
@@ -122,6 +127,7 @@ where
                 .with_min_len(MIN_CHUNK)
                 .for_each(|(rho, &dr)| *rho = model.admissible_density(*rho + dr * half));
         }
+        self.move_walls(self.time + half.to_f64())?;
         self.sort_fluid()?;
         let s2 = self.evaluate();
         self.dt_limit = Some(self.time_step(&s2));

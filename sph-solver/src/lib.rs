@@ -33,6 +33,8 @@
 
 mod body_force;
 pub mod case;
+mod checkpoint;
+mod damping;
 mod diagnostics;
 mod dispatch;
 mod eos;
@@ -43,9 +45,12 @@ mod params;
 mod particles;
 mod solver;
 mod viscosity;
+mod wall_motion;
 
 pub use body_force::{BodyForce, Gravity, NoBodyForce};
 pub use case::{load_case, parse_case, Case, CaseError, Setup};
+pub use checkpoint::CheckpointError;
+pub use damping::DampingZone;
 pub use diagnostics::{Diagnostics, Snapshot, KIND_FLUID, KIND_WALL};
 pub use dispatch::{build_simulation, fluid_of, params_of, walls_of, Simulation};
 pub use eos::{Tait, GAMMA};

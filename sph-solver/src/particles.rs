@@ -63,7 +63,7 @@ impl<V: Vector> FluidParticles<V> {
     }
 }
 
-/// The wall particles (fixed in this version; sorted by cell once).
+/// The wall particles, sorted by cell (once for fixed walls, at every move for moving ones).
 #[derive(Clone, Debug, Default)]
 pub struct WallParticles<V: Vector> {
     /// Positions.
@@ -84,6 +84,12 @@ pub struct WallParticles<V: Vector> {
     pub normal: Vec<V>,
     /// The walls' own (prescribed) velocity; zero for fixed walls.
     pub wall_vel: Vec<V>,
+    /// Positions as built (`t = 0` of the motion laws).
+    pub pos0: Vec<V>,
+    /// Ghost vectors as built.
+    pub normal0: Vec<V>,
+    /// The wall group of each particle (index into the case's wall groups).
+    pub group: Vec<u32>,
 }
 
 impl<V: Vector> WallParticles<V> {
@@ -98,9 +104,18 @@ impl<V: Vector> WallParticles<V> {
             drho: vec![Default::default(); n],
             rho_saved: rho.clone(),
             id: (first_id..first_id + n as u32).collect(),
+            pos0: pos.clone(),
+            normal0: vec![V::ZERO; n],
+            group: vec![0; n],
             pos,
             rho,
         }
+    }
+
+    /// Sets the ghost vectors (as built and current).
+    pub fn set_normals(&mut self, normal: Vec<V>) {
+        self.normal0.clone_from(&normal);
+        self.normal = normal;
     }
 
     /// Number of wall particles.

@@ -7,6 +7,7 @@ use crate::error::SolverError;
 use crate::params::Params;
 use crate::particles::{FluidParticles, WallParticles};
 use crate::viscosity::Viscosity;
+use sph_boundary::motion::{RigidPose, WallMotion};
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
@@ -70,6 +71,14 @@ where
     pub(crate) last_dt: f64,
     pub(crate) n_excluded_density: usize,
     pub(crate) n_excluded_domain: usize,
+    /// The motion law of each wall group (`None`: fixed).
+    pub(crate) motions: Vec<Option<WallMotion>>,
+    /// Each group's pose at the last move (scratch, reused).
+    pub(crate) poses: Vec<RigidPose>,
+    /// True when some wall group moves.
+    pub(crate) walls_move: bool,
+    /// Damping zones (empty: none).
+    pub(crate) damping: Vec<crate::damping::DampingZone>,
 }
 
 impl<V, K, D, B, Vi, G> Solver<V, K, D, B, Vi, G>
@@ -119,6 +128,10 @@ where
             last_dt: 0.0,
             n_excluded_density: 0,
             n_excluded_domain: 0,
+            motions: Vec::new(),
+            poses: Vec::new(),
+            walls_move: false,
+            damping: Vec::new(),
             params,
         };
         let (lo, hi) = (s.params.domain_min, s.params.domain_max);
@@ -163,7 +176,7 @@ where
         &self.kernel
     }
 
-    fn sort_walls(&mut self) -> Result<(), SolverError> {
+    pub(crate) fn sort_walls(&mut self) -> Result<(), SolverError> {
         if !B::PRESENT || self.walls.is_empty() {
             return Ok(());
         }
@@ -174,17 +187,23 @@ where
                 step: self.step,
                 time: self.time,
                 source,
-            })?
-            .to_vec();
+            })?;
         let w = &mut self.walls;
         let sc = &mut self.scratch;
-        permute(&order, &mut w.pos, &mut sc.vec);
-        permute(&order, &mut w.vel, &mut sc.vec);
-        permute(&order, &mut w.normal, &mut sc.vec);
-        permute(&order, &mut w.wall_vel, &mut sc.vec);
-        permute(&order, &mut w.rho, &mut sc.real);
-        permute(&order, &mut w.rho_saved, &mut sc.real);
-        permute(&order, &mut w.id, &mut sc.index);
+        // the order is copied into scratch (not a fresh Vec): moving walls sort every step
+        sc.order.clear();
+        sc.order.extend_from_slice(order);
+        let order = &sc.order;
+        permute(order, &mut w.pos, &mut sc.vec);
+        permute(order, &mut w.vel, &mut sc.vec);
+        permute(order, &mut w.normal, &mut sc.vec);
+        permute(order, &mut w.wall_vel, &mut sc.vec);
+        permute(order, &mut w.rho, &mut sc.real);
+        permute(order, &mut w.rho_saved, &mut sc.real);
+        permute(order, &mut w.id, &mut sc.index);
+        permute(order, &mut w.pos0, &mut sc.vec);
+        permute(order, &mut w.normal0, &mut sc.vec);
+        permute(order, &mut w.group, &mut sc.index);
         Ok(())
     }
 

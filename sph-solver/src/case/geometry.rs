@@ -16,6 +16,8 @@ pub struct BuiltParticles {
     /// Vector from each wall particle to its mDBC ghost node (see [`super::normals`]; zero for
     /// buried particles).
     pub wall_normal: Vec<[f64; 3]>,
+    /// Index into [`super::Setup::wall_groups`] of each wall particle.
+    pub wall_group: Vec<u16>,
     /// Wall particles no fluid can reach (no ghost node; they keep `rho0` under mDBC).
     pub buried_walls: usize,
 }

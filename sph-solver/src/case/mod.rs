@@ -3,6 +3,7 @@
 
 mod geometry;
 mod locate;
+mod motion;
 pub mod normals;
 mod schema;
 
@@ -72,6 +73,18 @@ pub struct Setup {
     pub domain_max: [f64; 3],
     /// The particles.
     pub particles: BuiltParticles,
+    /// The wall groups (tanks, then wall boxes, in case-file order); `particles.wall_group`
+    /// indexes them.
+    pub wall_groups: Vec<WallGroup>,
+}
+
+/// One wall item of the case: its name and its prescribed motion.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WallGroup {
+    /// The name given in the case, or `tanks[i]` / `walls[i]`.
+    pub name: String,
+    /// The motion law; `None` for a fixed wall.
+    pub motion: Option<sph_boundary::motion::WallMotion>,
 }
 
 impl Setup {
@@ -275,6 +288,28 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         ));
     }
 
+    for (i, z) in case.damping.iter().enumerate() {
+        let f = format!("damping[{i}]");
+        if z.axis >= dim {
+            return Err(ck.fail(
+                &format!("{f}.axis"),
+                format!("must be below the dimension {dim} (got {})", z.axis),
+            ));
+        }
+        if !(z.from.is_finite() && z.to.is_finite()) || z.from == z.to {
+            return Err(ck.fail(
+                &format!("{f}.to"),
+                format!("from ({}) and to ({}) must be finite and differ", z.from, z.to),
+            ));
+        }
+        if !(z.rate.is_finite() && z.rate >= 0.0) {
+            return Err(ck.fail(
+                &format!("{f}.rate"),
+                format!("must be a finite number >= 0 (got {})", z.rate),
+            ));
+        }
+    }
+
     // geometry
     let geo = &case.geometry;
     if geo.fluid.is_empty() {
@@ -385,6 +420,60 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         }
     }
     let mut candidates = Vec::new();
+    let mut wall_groups = Vec::new();
+    let motion_cx = motion::MotionContext {
+        dim,
+        gravity,
+        fluid_depth: fluid_hi[dim - 1] - fluid_lo[dim - 1],
+        base_dir: Path::new(file).parent().unwrap_or(Path::new("")),
+    };
+    let mut add_group = |field: String, name: &Option<String>, spec: &Option<MotionSpec>| {
+        let motion = match spec {
+            Some(m) => Some(motion::build_motion(
+                &ck,
+                &format!("{field}.motion"),
+                m,
+                &motion_cx,
+            )?),
+            None => None,
+        };
+        let name = match name {
+            Some(n) if n.trim().is_empty() => {
+                return Err(ck.fail(&format!("{field}.name"), "a name must not be empty".into()))
+            }
+            Some(n) => n.clone(),
+            None => field.trim_start_matches("geometry.").to_string(),
+        };
+        wall_groups.push(WallGroup { name, motion });
+        Ok(())
+    };
+    for (i, tk) in geo.tanks.iter().enumerate() {
+        add_group(format!("geometry.tanks[{i}]"), &tk.name, &tk.motion)?;
+    }
+    for (i, wb) in geo.walls.iter().enumerate() {
+        add_group(format!("geometry.walls[{i}]"), &wb.name, &wb.motion)?;
+    }
+    for (i, g) in wall_groups.iter().enumerate() {
+        if let Some(j) = wall_groups[..i].iter().position(|o| o.name == g.name) {
+            return Err(ck.fail(
+                "geometry",
+                format!(
+                    "wall groups {j} and {i} are both named `{}`: names must be unique",
+                    g.name
+                ),
+            ));
+        }
+    }
+    if wall_groups.len() > u16::MAX as usize {
+        return Err(ck.fail(
+            "geometry",
+            format!(
+                "{} wall items is more than this build supports",
+                wall_groups.len()
+            ),
+        ));
+    }
+    let mut group = 0u16;
     for tk in &geo.tanks {
         let start = parts.wall_pos.len();
         tank_walls(
@@ -399,6 +488,8 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         for x in &parts.wall_pos[start..] {
             candidates.push(normals::tank_candidates(x, &tk.min, &tk.max, dim));
         }
+        parts.wall_group.resize(parts.wall_pos.len(), group);
+        group += 1;
     }
     for wb in &geo.walls {
         let start = parts.wall_pos.len();
@@ -406,6 +497,8 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         for x in &parts.wall_pos[start..] {
             candidates.push(normals::box_candidates(x, &wb.min, &wb.max, dim, dp));
         }
+        parts.wall_group.resize(parts.wall_pos.len(), group);
+        group += 1;
     }
     check_overlap(&ck, &parts, dp, dim)?;
     // where fluid can ever be: inside a tank (open tops reach up), or anywhere without tanks
@@ -466,6 +559,7 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         domain_min,
         domain_max,
         particles: parts,
+        wall_groups,
     })
 }
 

@@ -54,6 +54,9 @@ pub struct Case {
     /// Density limits outside which fluid particles are excluded.
     #[serde(default)]
     pub limits: DensityLimits,
+    /// Damping zones (passive wave absorption; default none).
+    #[serde(default)]
+    pub damping: Vec<crate::damping::DampingZone>,
 }
 
 fn default_rho0() -> f64 {
@@ -172,7 +175,7 @@ pub struct DdtSettings {
     #[serde(default)]
     pub delta: Option<f64>,
     /// Near-wall policy (default: DualSPHysics's for the scheme: `SwitchOff` for Molteni and
-    /// Fourtakas, `FluidPairs` for FourtakasFull).
+    /// Fourtakas, `FluidPairs` for FourtakasFull; with mDBC walls, `AllPairs` for Molteni).
     #[serde(default)]
     pub near_wall: Option<NearWall>,
 }
@@ -187,10 +190,15 @@ impl DdtSettings {
         })
     }
 
-    /// The near-wall policy in force.
-    pub fn policy(&self) -> NearWall {
+    /// The near-wall policy in force with the given wall condition: as given, else
+    /// DualSPHysics's default, `FluidPairs` for FourtakasFull, `AllPairs` for Molteni with mDBC
+    /// walls (their density is the fluid's, extrapolated, so DualSPHysics includes wall
+    /// neighbours in DensityDT 1), `SwitchOff` otherwise.
+    pub fn policy(&self, boundary: &BoundaryKind) -> NearWall {
+        let mdbc = matches!(boundary, BoundaryKind::Mdbc { .. });
         self.near_wall.unwrap_or(match self.scheme {
             DdtScheme::FourtakasFull => NearWall::FluidPairs,
+            DdtScheme::Molteni if mdbc => NearWall::AllPairs,
             _ => NearWall::SwitchOff,
         })
     }
@@ -293,6 +301,12 @@ pub struct Tank {
     /// No lid (default true).
     #[serde(default = "default_true")]
     pub open_top: bool,
+    /// Name of the wall group, for probes and reports (default `tanks[i]`).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Prescribed motion (default: fixed).
+    #[serde(default)]
+    pub motion: Option<MotionSpec>,
 }
 
 fn default_layers() -> u32 {
@@ -311,6 +325,83 @@ pub struct WallBox {
     pub min: Vec<f64>,
     /// Upper corner (m).
     pub max: Vec<f64>,
+    /// Name of the wall group, for probes and reports (default `walls[i]`).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Prescribed motion (default: fixed).
+    #[serde(default)]
+    pub motion: Option<MotionSpec>,
+}
+
+/// A prescribed rigid motion of one wall group (a tank or a wall box). Every law starts from the
+/// geometry as built (zero displacement at `t = 0`); angles are in degrees.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum MotionSpec {
+    /// Translation `d(t) = A (sin(2 pi t / T + phi) - sin phi)`.
+    Sinusoidal {
+        /// Amplitude vector `A` (m), one component per dimension.
+        amplitude: Vec<f64>,
+        /// Period `T` (s).
+        period: f64,
+        /// Phase `phi` (degrees, default 0).
+        #[serde(default)]
+        phase_deg: f64,
+        /// Stop after this many periods and hold (default: never).
+        #[serde(default)]
+        cycles: Option<f64>,
+    },
+    /// Translation from a CSV file with a header line and columns `t, dx, dz` (2D) or
+    /// `t, dx, dy, dz` (3D), times increasing; interpolated linearly, held before the first and
+    /// after the last row. The path is relative to the case file.
+    Table {
+        /// The CSV file.
+        file: String,
+    },
+    /// Rotation about `pivot`, `theta(t) = Theta (sin(2 pi t / T + phi) - sin phi)`; positive
+    /// angles turn counterclockwise in the `x`-`z` plane seen with `x` to the right and `z` up
+    /// (in 3D about the axis given, default `[0, -1, 0]`, which is the same sense).
+    Roll {
+        /// Pivot (m).
+        pivot: Vec<f64>,
+        /// Amplitude `Theta` (degrees).
+        amplitude_deg: f64,
+        /// Period `T` (s).
+        period: f64,
+        /// Phase `phi` (degrees, default 0).
+        #[serde(default)]
+        phase_deg: f64,
+        /// Stop after this many periods and hold (default: never).
+        #[serde(default)]
+        cycles: Option<f64>,
+        /// 3D only: the rotation axis (normalised; default `[0, -1, 0]`).
+        #[serde(default)]
+        axis: Option<Vec<f64>>,
+    },
+    /// A piston wavemaker for regular waves: stroke from Biesel's transfer function
+    /// (`sph-formulas.md` section 6), optionally Madsen's second-order correction.
+    Piston {
+        /// Wave height `H` (m).
+        height: f64,
+        /// Wave period `T` (s).
+        period: f64,
+        /// Still-water depth `d` (m; default: the height of the fluid).
+        #[serde(default)]
+        depth: Option<f64>,
+        /// Periods over which the motion ramps up from rest (default 1).
+        #[serde(default = "default_ramp")]
+        ramp_periods: f64,
+        /// Add the second-order correction (default false).
+        #[serde(default)]
+        second_order: bool,
+        /// Horizontal direction of the stroke (default `+x`).
+        #[serde(default)]
+        direction: Option<Vec<f64>>,
+    },
+}
+
+fn default_ramp() -> f64 {
+    1.0
 }
 
 /// An axis-aligned box.
@@ -339,5 +430,39 @@ impl Default for DensityLimits {
             rho_min: 700.0,
             rho_max: 1300.0,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The near-wall defaults of docs/ddt.md: DualSPHysics's per scheme, Molteni keeping wall
+    /// neighbours under mDBC, an explicit choice overriding both.
+    #[test]
+    fn near_wall_defaults_follow_the_wall_condition() {
+        let mdbc = BoundaryKind::Mdbc {
+            velocity: MdbcMode::Wall,
+            det_min: None,
+            submerged_min: None,
+        };
+        let dbc = BoundaryKind::Dbc;
+        let with = |scheme, near_wall| DdtSettings {
+            scheme,
+            delta: None,
+            near_wall,
+        };
+        assert_eq!(with(DdtScheme::Molteni, None).policy(&dbc), NearWall::SwitchOff);
+        assert_eq!(with(DdtScheme::Molteni, None).policy(&mdbc), NearWall::AllPairs);
+        assert_eq!(
+            with(DdtScheme::Fourtakas, None).policy(&mdbc),
+            NearWall::SwitchOff
+        );
+        assert_eq!(
+            with(DdtScheme::FourtakasFull, None).policy(&mdbc),
+            NearWall::FluidPairs
+        );
+        let explicit = with(DdtScheme::Molteni, Some(NearWall::SwitchOff));
+        assert_eq!(explicit.policy(&mdbc), NearWall::SwitchOff);
     }
 }

@@ -1,0 +1,214 @@
+//! Linear wave theory for the piston wavemaker (`sph-formulas.md` section 6).
+
+use std::f64::consts::{PI, TAU};
+
+/// Why a wave cannot be generated.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum WaveError {
+    /// A parameter is not a finite positive number.
+    #[error("{name} must be a finite number > 0 (got {value})")]
+    NotPositive {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+fn positive(name: &'static str, value: f64) -> Result<f64, WaveError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(WaveError::NotPositive { name, value })
+    }
+}
+
+/// The wave number `k` of the linear dispersion relation `omega^2 = g k tanh(k d)`, solved by
+/// Newton's method from the deep-water guess `k = omega^2 / g` (or the shallow-water one,
+/// `omega / sqrt(g d)`, whichever is larger), to machine precision.
+pub fn wave_number(omega: f64, depth: f64, g: f64) -> Result<f64, WaveError> {
+    let omega = positive("omega", omega)?;
+    let depth = positive("depth", depth)?;
+    let g = positive("gravity", g)?;
+    let mut k = (omega * omega / g).max(omega / (g * depth).sqrt());
+    for _ in 0..100 {
+        let th = (k * depth).tanh();
+        let f = g * k * th - omega * omega;
+        let df = g * th + g * k * depth * (1.0 - th * th);
+        let step = f / df;
+        k -= step;
+        if step.abs() <= 1e-15 * k {
+            break;
+        }
+    }
+    Ok(k)
+}
+
+/// Biesel's first-order transfer function of a piston wavemaker, wave height over stroke:
+/// `H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)`.
+pub fn piston_height_to_stroke(kd: f64) -> f64 {
+    2.0 * ((2.0 * kd).cosh() - 1.0) / ((2.0 * kd).sinh() + 2.0 * kd)
+}
+
+/// A piston wavemaker for regular waves of height `H` and period `T` in depth `d`.
+///
+/// First order (Biesel): paddle displacement `X(t) = (S/2) sin(omega t)` with the stroke
+/// `S = H / (H/S)` of [`piston_height_to_stroke`] and `k` from [`wave_number`].
+///
+/// Second order (optional): Madsen's (1971) correction that suppresses the spurious free second
+/// harmonic, in the form Altomare et al. (2017, Coastal Eng. 127) give for DualSPHysics,
+/// `X(t) += [H^2 / (32 d) (3 cosh kd / sinh^3 kd - 2 / m1)] sin(2 omega t)`, `m1 = H/S`.
+///
+/// Both are multiplied by a ramp `r(t) = (1 - cos(pi t / t_r)) / 2` for `t < t_r` (1 after), so
+/// that the paddle starts from rest instead of with the speed `omega S / 2`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Piston {
+    /// Unit direction of the stroke (horizontal).
+    pub axis: [f64; 3],
+    /// Angular frequency `omega = 2 pi / T`.
+    pub omega: f64,
+    /// Wave number `k`.
+    pub k: f64,
+    /// Stroke `S` (m): the paddle moves between `-S/2` and `S/2`.
+    pub stroke: f64,
+    /// Amplitude of the second-order term (0 for first order).
+    pub second_order: f64,
+    /// Ramp duration `t_r` (s; 0 for none).
+    pub ramp: f64,
+}
+
+impl Piston {
+    /// The piston for waves of `height` and `period` in `depth` under gravity `g`, moving along
+    /// `axis` (normalised here), ramped over `ramp_periods` periods, optionally with the
+    /// second-order correction.
+    pub fn first_order(
+        height: f64,
+        period: f64,
+        depth: f64,
+        g: f64,
+        axis: [f64; 3],
+        ramp_periods: f64,
+        second_order: bool,
+    ) -> Result<Self, WaveError> {
+        let height = positive("height", height)?;
+        let period = positive("period", period)?;
+        let depth = positive("depth", depth)?;
+        let len = axis.iter().map(|a| a * a).sum::<f64>().sqrt();
+        let len = positive("axis length", len)?;
+        if !(ramp_periods.is_finite() && ramp_periods >= 0.0) {
+            return Err(WaveError::NotPositive {
+                name: "ramp",
+                value: ramp_periods,
+            });
+        }
+        let omega = TAU / period;
+        let k = wave_number(omega, depth, g)?;
+        let kd = k * depth;
+        let m1 = piston_height_to_stroke(kd);
+        let stroke = height / m1;
+        let second = if second_order {
+            height * height / (32.0 * depth) * (3.0 * kd.cosh() / kd.sinh().powi(3) - 2.0 / m1)
+        } else {
+            0.0
+        };
+        Ok(Self {
+            axis: axis.map(|a| a / len),
+            omega,
+            k,
+            stroke,
+            second_order: second,
+            ramp: ramp_periods * period,
+        })
+    }
+
+    /// The wavelength `L = 2 pi / k` (m).
+    pub fn wavelength(&self) -> f64 {
+        TAU / self.k
+    }
+
+    /// Paddle displacement along the axis and its velocity at `t`.
+    pub fn displacement(&self, t: f64) -> (f64, f64) {
+        let w = self.omega;
+        let x = 0.5 * self.stroke * (w * t).sin() + self.second_order * (2.0 * w * t).sin();
+        let dx = 0.5 * self.stroke * w * (w * t).cos() + self.second_order * 2.0 * w * (2.0 * w * t).cos();
+        if t <= 0.0 && self.ramp > 0.0 {
+            return (0.0, 0.0);
+        }
+        if t < self.ramp {
+            let r = 0.5 * (1.0 - (PI * t / self.ramp).cos());
+            let dr = 0.5 * PI / self.ramp * (PI * t / self.ramp).sin();
+            (r * x, r * dx + dr * x)
+        } else {
+            (x, dx)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The seed's flume (`sph-formulas.md` section 6): d = 0.66 m, H = 0.15 m, T = 2 s give
+    /// k = 1.38896 1/m, L = 4.5237 m, kd = 0.9167, H/S = 0.90453, S = 0.1658 m (the reference
+    /// quotes 5-6 figures: the tolerances are half a unit of its last digit).
+    #[test]
+    fn seed_flume_biesel_stroke() {
+        let p = Piston::first_order(0.15, 2.0, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, false).unwrap();
+        assert!((p.k - 1.38896).abs() < 5e-6, "k = {}", p.k);
+        assert!((p.wavelength() - 4.5237).abs() < 5e-5, "L = {}", p.wavelength());
+        assert!((p.k * 0.66 - 0.9167).abs() < 5e-5);
+        assert!(
+            (0.15 / p.stroke - 0.90453).abs() < 5e-6,
+            "H/S = {}",
+            0.15 / p.stroke
+        );
+        assert!((p.stroke - 0.1658).abs() < 5e-5, "S = {}", p.stroke);
+    }
+
+    #[test]
+    fn dispersion_limits() {
+        // deep water: k = omega^2 / g; shallow: k = omega / sqrt(g d), to first order in kd
+        let k = wave_number(TAU, 100.0, 9.81).unwrap();
+        assert!((k - TAU * TAU / 9.81).abs() < 1e-12 * k);
+        let k = wave_number(0.01, 1.0, 9.81).unwrap();
+        let shallow = 0.01 / 9.81f64.sqrt();
+        assert!((k - shallow).abs() < 1e-4 * shallow, "k d = {} is shallow", k);
+        // Biesel tends to 2 in deep water and to kd in shallow water
+        assert!((piston_height_to_stroke(20.0) - 2.0).abs() < 1e-12);
+        assert!((piston_height_to_stroke(1e-3) / 1e-3 - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn paddle_reaches_half_the_stroke() {
+        let p = Piston::first_order(0.15, 2.0, 0.66, 9.81, [2.0, 0.0, 0.0], 1.0, false).unwrap();
+        assert_eq!(p.axis, [1.0, 0.0, 0.0]);
+        assert_eq!(p.displacement(0.0), (0.0, 0.0));
+        // after the ramp, a quarter period in: +S/2, three quarters: -S/2
+        let (x, v) = p.displacement(2.5);
+        assert!((x - p.stroke / 2.0).abs() < 1e-12 && v.abs() < 1e-12);
+        let (x, _) = p.displacement(3.5);
+        assert!((x + p.stroke / 2.0).abs() < 1e-12);
+        // the ramp keeps the paddle inside the stroke
+        for i in 0..200 {
+            let (x, _) = p.displacement(i as f64 * 0.01);
+            assert!(x.abs() <= p.stroke / 2.0 + 1e-12);
+        }
+    }
+
+    #[test]
+    fn second_order_term_for_the_seed_flume() {
+        // H^2/(32 d) (3 cosh kd / sinh^3 kd - 2/m1) evaluated by hand from the first-order
+        // figures above (cosh kd = 1.45044, sinh kd = 1.05061): 0.0225/21.12 *
+        // (3 * 1.45044 / 1.05061^3 - 2/0.90453) = 1.06534e-3 * (3.75228 - 2.21109) = 1.6419e-3 m
+        let p = Piston::first_order(0.15, 2.0, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, true).unwrap();
+        assert!((p.second_order - 1.6419e-3).abs() < 1e-7, "{}", p.second_order);
+    }
+
+    #[test]
+    fn refuses_impossible_waves() {
+        assert!(Piston::first_order(0.0, 2.0, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, false).is_err());
+        assert!(Piston::first_order(0.1, -2.0, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, false).is_err());
+        assert!(Piston::first_order(0.1, 2.0, 0.66, 9.81, [0.0; 3], 0.0, false).is_err());
+        assert!(wave_number(1.0, 1.0, 0.0).is_err());
+    }
+}

@@ -1,0 +1,214 @@
+//! Wall-group motion from the case file: validates a [`MotionSpec`] and turns it into the
+//! [`WallMotion`] law the solver evaluates.
+
+use super::{pad, CaseError, Checker, MotionSpec};
+use sph_boundary::motion::{MotionTable, Piston, WallMotion};
+use std::path::Path;
+
+/// What a motion law needs from the rest of the case.
+pub(super) struct MotionContext<'a> {
+    /// 2 or 3.
+    pub dim: usize,
+    /// Gravity, padded.
+    pub gravity: [f64; 3],
+    /// The fluid's height, the piston's default depth (m).
+    pub fluid_depth: f64,
+    /// Directory that relative table paths start from.
+    pub base_dir: &'a Path,
+}
+
+/// The law of `spec`, found in the case at `field` (e.g. `geometry.walls[0].motion`).
+pub(super) fn build_motion(
+    ck: &Checker<'_>,
+    field: &str,
+    spec: &MotionSpec,
+    cx: &MotionContext<'_>,
+) -> Result<WallMotion, CaseError> {
+    let dim = cx.dim;
+    match spec {
+        MotionSpec::Sinusoidal {
+            amplitude,
+            period,
+            phase_deg,
+            cycles,
+        } => {
+            ck.vector(&format!("{field}.amplitude"), amplitude, dim)?;
+            ck.positive(&format!("{field}.period"), *period)?;
+            finite(ck, &format!("{field}.phase_deg"), *phase_deg)?;
+            if let Some(c) = cycles {
+                ck.positive(&format!("{field}.cycles"), *c)?;
+            }
+            Ok(WallMotion::Sinusoidal {
+                amplitude: pad(amplitude),
+                period: *period,
+                phase: phase_deg.to_radians(),
+                cycles: *cycles,
+            })
+        }
+        MotionSpec::Table { file } => {
+            let path = cx.base_dir.join(file);
+            let f = format!("{field}.file");
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| ck.fail(&f, format!("cannot read {}: {e}", path.display())))?;
+            let table = parse_table(&text, dim)
+                .map_err(|reason| ck.fail(&f, format!("{}: {reason}", path.display())))?;
+            Ok(WallMotion::Table(table))
+        }
+        MotionSpec::Roll {
+            pivot,
+            amplitude_deg,
+            period,
+            phase_deg,
+            cycles,
+            axis,
+        } => {
+            if let Some(c) = cycles {
+                ck.positive(&format!("{field}.cycles"), *c)?;
+            }
+            ck.vector(&format!("{field}.pivot"), pivot, dim)?;
+            finite(ck, &format!("{field}.amplitude_deg"), *amplitude_deg)?;
+            if amplitude_deg.abs() > 90.0 {
+                return Err(ck.fail(
+                    &format!("{field}.amplitude_deg"),
+                    format!("a roll of more than 90 degrees ({amplitude_deg}) turns the tank over"),
+                ));
+            }
+            ck.positive(&format!("{field}.period"), *period)?;
+            finite(ck, &format!("{field}.phase_deg"), *phase_deg)?;
+            let axis = match (dim, axis) {
+                (2, None) => [0.0, 0.0, 1.0],
+                (2, Some(_)) => {
+                    return Err(ck.fail(
+                        &format!("{field}.axis"),
+                        "a 2D roll turns in the x-z plane: leave the axis out".into(),
+                    ))
+                }
+                (_, None) => [0.0, -1.0, 0.0],
+                (_, Some(a)) => {
+                    ck.vector(&format!("{field}.axis"), a, 3)?;
+                    let len = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if len == 0.0 {
+                        return Err(ck.fail(&format!("{field}.axis"), "the axis has zero length".into()));
+                    }
+                    [a[0] / len, a[1] / len, a[2] / len]
+                }
+            };
+            Ok(WallMotion::Roll {
+                pivot: pad(pivot),
+                axis,
+                amplitude: amplitude_deg.to_radians(),
+                period: *period,
+                phase: phase_deg.to_radians(),
+                cycles: *cycles,
+            })
+        }
+        MotionSpec::Piston {
+            height,
+            period,
+            depth,
+            ramp_periods,
+            second_order,
+            direction,
+        } => {
+            let direction = match direction {
+                Some(d) => {
+                    ck.vector(&format!("{field}.direction"), d, dim)?;
+                    if d[dim - 1] != 0.0 {
+                        return Err(ck.fail(
+                            &format!("{field}.direction"),
+                            "a piston moves horizontally: the vertical component must be 0".into(),
+                        ));
+                    }
+                    pad(d)
+                }
+                None => [1.0, 0.0, 0.0],
+            };
+            if !(ramp_periods.is_finite() && *ramp_periods >= 0.0) {
+                return Err(ck.fail(
+                    &format!("{field}.ramp_periods"),
+                    format!("must be a finite number >= 0 (got {ramp_periods})"),
+                ));
+            }
+            let g = -cx.gravity[dim - 1];
+            if g <= 0.0 {
+                return Err(ck.fail(field, "a piston wavemaker needs gravity pointing down".into()));
+            }
+            let depth = depth.unwrap_or(cx.fluid_depth);
+            Piston::first_order(
+                *height,
+                *period,
+                depth,
+                g,
+                direction,
+                *ramp_periods,
+                *second_order,
+            )
+            .map(WallMotion::Piston)
+            .map_err(|e| ck.fail(field, e.to_string()))
+        }
+    }
+}
+
+fn finite(ck: &Checker<'_>, field: &str, v: f64) -> Result<(), CaseError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(ck.fail(field, format!("must be finite (got {v})")))
+    }
+}
+
+/// A motion table from CSV text: a header line, then `t, d_1 .. d_dim` per row.
+fn parse_table(text: &str, dim: usize) -> Result<MotionTable, String> {
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut times = Vec::new();
+    let mut disp = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| format!("row {}: {e}", i + 1))?;
+        if record.len() != dim + 1 {
+            return Err(format!(
+                "row {}: {} columns, a {dim}D table needs {} (t and {dim} displacements)",
+                i + 1,
+                record.len(),
+                dim + 1
+            ));
+        }
+        let mut vals = [0.0; 4];
+        for (c, field) in record.iter().enumerate() {
+            vals[c] = field
+                .parse::<f64>()
+                .map_err(|_| format!("row {}, column {}: `{field}` is not a number", i + 1, c + 1))?;
+        }
+        times.push(vals[0]);
+        let mut d = [0.0; 3];
+        d[..dim].copy_from_slice(&vals[1..=dim]);
+        disp.push(d);
+    }
+    MotionTable::new(times, disp).map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_from_csv() {
+        let t = parse_table("t, dx, dz\n0, 0, 0\n1.0, 0.1, 0.0\n", 2).unwrap();
+        assert_eq!(t.len(), 2);
+        let (d, v) = t.at(0.5);
+        assert!((d[0] - 0.05).abs() < 1e-15 && (v[0] - 0.1).abs() < 1e-15);
+        assert!(parse_table("t,dx,dz\n0,0\n", 2)
+            .unwrap_err()
+            .contains("2 columns"));
+        assert!(parse_table("t,dx,dz\n0,a,0\n", 2)
+            .unwrap_err()
+            .contains("not a number"));
+        assert!(parse_table("t,dx,dz\n1,0,0\n0,0,0\n", 2)
+            .unwrap_err()
+            .contains("does not exceed"));
+    }
+}

@@ -1,0 +1,95 @@
+//! Moving wall groups: positions, velocities and mDBC ghost vectors from the motion laws.
+
+use crate::body_force::BodyForce;
+use crate::error::SolverError;
+use crate::solver::Solver;
+use crate::viscosity::Viscosity;
+use rayon::prelude::*;
+use sph_boundary::motion::{RigidPose, WallMotion};
+use sph_boundary::WallModel;
+use sph_ddt::DensityDiffusion;
+use sph_kernels::{Kernel, Vector};
+
+const MIN_CHUNK: usize = 512;
+
+impl<V, K, D, B, Vi, G> Solver<V, K, D, B, Vi, G>
+where
+    V: Vector,
+    K: Kernel,
+    D: DensityDiffusion<V>,
+    B: WallModel<V>,
+    Vi: Viscosity<V>,
+    G: BodyForce<V>,
+{
+    /// Gives each wall group its motion law (`motions[g]` for group `g`; `None`: fixed) and
+    /// places the walls at the current time. Fails when a wall particle names a group without
+    /// an entry.
+    pub fn set_wall_motion(&mut self, motions: Vec<Option<WallMotion>>) -> Result<(), SolverError> {
+        if let Some(k) = self.walls.group.iter().position(|&g| g as usize >= motions.len()) {
+            if motions.iter().any(Option::is_some) {
+                return Err(SolverError::Setup {
+                    reason: format!(
+                        "wall particle {} belongs to group {}, but only {} motion entries were given",
+                        self.walls.id[k],
+                        self.walls.group[k],
+                        motions.len()
+                    ),
+                });
+            }
+        }
+        self.walls_move = B::PRESENT && !self.walls.is_empty() && motions.iter().any(Option::is_some);
+        self.motions = motions;
+        self.poses = Vec::with_capacity(self.motions.len());
+        if self.walls_move {
+            let (lo, hi) = (self.params.domain_min, self.params.domain_max);
+            self.wall_grid.reserve(lo, hi, self.walls.len());
+            self.move_walls(self.time)?;
+        }
+        Ok(())
+    }
+
+    /// True when some wall group moves.
+    pub fn walls_move(&self) -> bool {
+        self.walls_move
+    }
+
+    /// Places every moving wall particle at time `t`: `x = p + R (x0 - p) + d`, velocity
+    /// `d' + omega x (x - p - d)` (both the wall velocity and, for DBC, the velocity the fluid
+    /// sees; mDBC sets the latter from it), ghost vector `R n0`; then re-sorts the walls. Fixed
+    /// groups are left as they are. A no-op when nothing moves.
+    pub(crate) fn move_walls(&mut self, t: f64) -> Result<(), SolverError> {
+        if !self.walls_move {
+            return Ok(());
+        }
+        self.poses.clear();
+        self.poses.extend(
+            self.motions
+                .iter()
+                .map(|m| m.as_ref().map_or(RigidPose::REST, |m| m.pose(t))),
+        );
+        let (poses, motions) = (&self.poses, &self.motions);
+        let w = &mut self.walls;
+        let (pos0, normal0, group) = (&w.pos0, &w.normal0, &w.group);
+        w.pos
+            .par_iter_mut()
+            .zip(w.vel.par_iter_mut())
+            .zip(w.wall_vel.par_iter_mut())
+            .zip(w.normal.par_iter_mut())
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(k, (((x, v), v_wall), n))| {
+                let g = group[k] as usize;
+                if motions[g].is_none() {
+                    return;
+                }
+                let pose = &poses[g];
+                let at = pose.apply(pos0[k].to_xyz());
+                let vel = V::from_f64_slice(&pose.velocity_at(at));
+                *x = V::from_f64_slice(&at);
+                *v = vel;
+                *v_wall = vel;
+                *n = V::from_f64_slice(&pose.rotate(normal0[k].to_xyz()));
+            });
+        self.sort_walls()
+    }
+}
