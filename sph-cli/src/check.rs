@@ -1,7 +1,10 @@
 //! `sph check`: what a case will run, before any work.
 
+use crate::output::{write_normals_vtu, OutputError};
+use sph_solver::case::BoundaryKind;
 use sph_solver::{build_simulation, Setup, SolverError};
 use std::fmt::Write;
+use std::path::Path;
 
 /// The figures `sph check` prints.
 #[derive(Clone, Debug)]
@@ -53,7 +56,7 @@ impl CheckReport {
             self.walls,
             self.fluid + self.walls
         );
-        if let sph_solver::case::BoundaryKind::Mdbc { .. } = c.boundary {
+        if let BoundaryKind::Mdbc { .. } = c.boundary {
             let _ = writeln!(
                 s,
                 "mDBC normals    {} wall particles with a ghost node, {} buried (no fluid can reach them: rho0)",
@@ -83,4 +86,34 @@ impl CheckReport {
         );
         s
     }
+}
+
+/// `sph check --normals PATH`: writes the wall particles' mDBC normals and ghost nodes to `PATH`
+/// and the normals as segments beside it ([`write_normals_vtu`]), and returns the lines to print:
+/// the paths written and, for a DBC case, that the normals (computed for every case) are used only
+/// under mDBC.
+pub fn export_normals(setup: &Setup, path: &Path) -> Result<String, OutputError> {
+    let p = &setup.particles;
+    let [normals, ghosts] = write_normals_vtu(path, p)?;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "normals written {} ({} wall particles, {} buried)",
+        normals.display(),
+        p.wall_pos.len(),
+        p.buried_walls
+    );
+    let _ = writeln!(
+        s,
+        "ghost segments  {} ({} lines from a wall particle to its ghost node)",
+        ghosts.display(),
+        p.wall_pos.len() - p.buried_walls
+    );
+    if !matches!(setup.case.boundary, BoundaryKind::Mdbc { .. }) {
+        let _ = writeln!(
+            s,
+            "note            this case uses DBC: the normals are computed for every case but used only under mDBC (boundary: Mdbc(...))"
+        );
+    }
+    Ok(s)
 }

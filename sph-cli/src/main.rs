@@ -26,6 +26,10 @@ enum Command {
     Check {
         /// The case file (RON).
         case: PathBuf,
+        /// Also write the wall particles' mDBC normals and ghost nodes to this VTU file, and the
+        /// normals as line segments to FILE-ghosts.vtu beside it (for ParaView).
+        #[arg(long, value_name = "FILE.vtu")]
+        normals: Option<PathBuf>,
     },
     /// Run a case to its end time.
     Run {
@@ -53,7 +57,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::StillWater(args) => still_water(args),
-        Command::Check { case } => {
+        Command::Check { case, normals } => {
             let setup = match sph_solver::load_case(&case) {
                 Ok(s) => s,
                 Err(e) => return fail(&e.to_string()),
@@ -61,6 +65,12 @@ fn main() -> ExitCode {
             match sph_cli::check(&setup) {
                 Ok(r) => {
                     print!("{}", r.render(&setup));
+                    if let Some(path) = normals {
+                        match sph_cli::check::export_normals(&setup, &path) {
+                            Ok(lines) => print!("{lines}"),
+                            Err(e) => return fail(&format!("--normals: {e}")),
+                        }
+                    }
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(&e.to_string()),

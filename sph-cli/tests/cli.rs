@@ -65,3 +65,66 @@ fn a_bad_case_exits_non_zero_with_its_location() {
     assert!(!out_dir.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn check_writes_the_normals_and_refuses_a_missing_folder() {
+    let dir = std::env::temp_dir().join(format!("sph-cli-normals-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("n.vtu");
+    let out = sph()
+        .args([
+            "check",
+            &case("hydrostatic2d.ron"),
+            "--normals",
+            file.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    // hydrostatic2d: 528 wall particles, none buried; it uses DBC, so the note is printed
+    for want in [
+        file.to_str().unwrap(),
+        "528 wall particles, 0 buried",
+        "n-ghosts.vtu",
+        "used only under mDBC",
+    ] {
+        assert!(text.contains(want), "missing `{want}` in\n{text}");
+    }
+    let vtu = std::fs::read_to_string(&file).unwrap();
+    assert!(vtu.contains("NumberOfPoints=\"528\""));
+    assert!(dir.join("n-ghosts.vtu").exists());
+    // no temporary file is left behind by the atomic writes
+    assert!(!dir.join("n.vtu.tmp").exists());
+
+    let missing = dir.join("no_such_folder").join("n.vtu");
+    let out = sph()
+        .args([
+            "check",
+            &case("hydrostatic2d.ron"),
+            "--normals",
+            missing.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--normals") && err.contains("does not exist") && !err.contains("panicked"),
+        "{err}"
+    );
+    // a folder given as the file
+    let out = sph()
+        .args([
+            "check",
+            &case("hydrostatic2d.ron"),
+            "--normals",
+            dir.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("is a folder"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

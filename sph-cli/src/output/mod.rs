@@ -1,10 +1,13 @@
-//! Output files: VTU per output time, the PVD series, and the CSV of global quantities.
+//! Output files: VTU per output time, the PVD series, the CSV of global quantities, and the wall
+//! normals that `sph check --normals` writes.
 
 mod atomic;
+mod normals_vtu;
 mod pvd;
 mod vtu;
 
 pub use atomic::write_atomic;
+pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_normals_vtu};
 pub use pvd::render_pvd;
 pub use vtu::render_vtu;
 
@@ -30,6 +33,9 @@ pub enum OutputError {
         /// The error.
         source: csv::Error,
     },
+    /// The request or the data cannot be written as asked (a missing folder, mismatched arrays).
+    #[error("{0}")]
+    Invalid(String),
 }
 
 /// Writes a run's outputs into one folder: `NAME_NNNN.vtu`, `NAME.pvd` (rewritten atomically after

@@ -41,7 +41,7 @@ pub fn render_vtu(s: &Snapshot) -> String {
     out
 }
 
-fn vector_array(out: &mut String, name: &str, v: &[[f64; 3]]) {
+pub(super) fn vector_array(out: &mut String, name: &str, v: &[[f64; 3]]) {
     let _ = writeln!(
         out,
         "        <DataArray type=\"Float64\" Name=\"{name}\" NumberOfComponents=\"3\" format=\"ascii\">"
@@ -52,7 +52,7 @@ fn vector_array(out: &mut String, name: &str, v: &[[f64; 3]]) {
     out.push_str("        </DataArray>\n");
 }
 
-fn scalar_array(out: &mut String, name: &str, ty: &str, values: impl Iterator<Item = String>) {
+pub(super) fn scalar_array(out: &mut String, name: &str, ty: &str, values: impl Iterator<Item = String>) {
     let _ = writeln!(
         out,
         "        <DataArray type=\"{ty}\" Name=\"{name}\" format=\"ascii\">"
