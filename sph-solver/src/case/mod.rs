@@ -1,11 +1,13 @@
 //! Case files: parsing (RON), validation with the field and its line, derived constants and the
 //! particle geometry.
 
+mod cylinder;
 mod geometry;
 mod locate;
 pub mod normals;
 mod schema;
 
+pub use cylinder::{ring, CylinderShape};
 pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, BuiltParticles};
 pub use locate::locate;
 pub use schema::*;
@@ -312,15 +314,30 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
     for (i, wb) in geo.walls.iter().enumerate() {
         ck.boxed(&format!("geometry.walls[{i}]"), &wb.min, &wb.max, dim)?;
     }
-    // fluid inside a tank
-    if !geo.tanks.is_empty() {
+    let cylinders = geo
+        .cylinders
+        .iter()
+        .enumerate()
+        .map(|(i, c)| CylinderShape::from_case(&ck, i, c, dim, dp))
+        .collect::<Result<Vec<_>, _>>()?;
+    let circular_tanks: Vec<&CylinderShape> = cylinders.iter().filter(|c| c.inside).collect();
+    let solids: Vec<&CylinderShape> = cylinders.iter().filter(|c| !c.inside).collect();
+    // fluid inside a tank: a box tank's inner box or a circular tank's bounding box
+    let tol = 1e-9 * dp;
+    let in_circular_tank = |fb: &FluidBox| -> Vec<&CylinderShape> {
+        circular_tanks
+            .iter()
+            .copied()
+            .filter(|c| c.bounds_box(&fb.min, &fb.max, tol))
+            .collect()
+    };
+    if !geo.tanks.is_empty() || !circular_tanks.is_empty() {
         for (i, fb) in geo.fluid.iter().enumerate() {
-            let tol = 1e-9 * dp;
             let inside = geo
                 .tanks
                 .iter()
                 .any(|tk| (0..dim).all(|d| fb.min[d] >= tk.min[d] - tol && fb.max[d] <= tk.max[d] + tol));
-            if !inside {
+            if !inside && in_circular_tank(fb).is_empty() {
                 return Err(ck.fail(
                     &format!("geometry.fluid[{i}]"),
                     format!("the fluid box {:?}..{:?} is not inside any tank", fb.min, fb.max),
@@ -364,12 +381,27 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
     for (i, fb) in geo.fluid.iter().enumerate() {
         let start = parts.fluid_pos.len();
         fill_box(&fb.min, &fb.max, dp, dim, &mut parts.fluid_pos);
-        let added = parts.fluid_pos.len() - start;
-        if added == 0 {
+        if parts.fluid_pos.len() == start {
             return Err(ck.fail(
                 &format!("geometry.fluid[{i}]"),
                 format!("the box is thinner than dp = {dp} along some axis and holds no particle"),
             ));
+        }
+        // solid cylinders displace the fluid; a circular tank clips the boxes inside it
+        let clip: Vec<&CylinderShape> = solids.iter().copied().chain(in_circular_tank(fb)).collect();
+        if !clip.is_empty() {
+            let kept: Vec<[f64; 3]> = parts
+                .fluid_pos
+                .drain(start..)
+                .filter(|p| !clip.iter().any(|c| c.drops(p, dp)))
+                .collect();
+            if kept.is_empty() {
+                return Err(ck.fail(
+                    &format!("geometry.fluid[{i}]"),
+                    "every particle of the box lies inside a solid cylinder (within dp/2 of it) or outside the circular tank that bounds it".into(),
+                ));
+            }
+            parts.fluid_pos.extend(kept);
         }
         let vel = fb.velocity.as_deref().map(pad).unwrap_or([0.0; 3]);
         let top = fb.max[dim - 1];
@@ -407,13 +439,23 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
             candidates.push(normals::box_candidates(x, &wb.min, &wb.max, dim, dp));
         }
     }
+    for c in &cylinders {
+        let start = parts.wall_pos.len();
+        c.walls(dp, &mut parts.wall_pos);
+        for x in &parts.wall_pos[start..] {
+            candidates.push(c.candidates(x, dp));
+        }
+    }
     check_overlap(&ck, &parts, dp, dim)?;
-    // where fluid can ever be: inside a tank (open tops reach up), or anywhere without tanks
+    // where fluid can ever be: inside a tank (open tops reach up) or a circular tank, or anywhere
+    // without tanks; never inside a solid cylinder
     let reachable = |x: &[f64; 3]| {
-        geo.tanks.is_empty()
+        (geo.tanks.is_empty() && circular_tanks.is_empty()
             || geo.tanks.iter().any(|t| {
                 (0..dim).all(|d| x[d] > t.min[d] && (x[d] < t.max[d] || (d == dim - 1 && t.open_top)))
             })
+            || circular_tanks.iter().any(|c| c.within(x)))
+            && !solids.iter().any(|c| c.within(x))
     };
     let report = normals::resolve_normals(&parts.wall_pos, &candidates, dp, h, dim, &reachable);
     parts.wall_normal = report.normal;

@@ -8,7 +8,9 @@
 //!   the fluid) the mirror through the corner point, as DualSPHysics does;
 //! - wall-box particles (inside the box): `n_k = 2 d e`, `d` the distance to the nearest face and
 //!   `e` its outward normal; where faces tie (the box's own corners and edges), the sum of the tied
-//!   faces' mirrors, i.e. the mirror through the edge or corner.
+//!   faces' mirrors, i.e. the mirror through the edge or corner;
+//! - circles and cylinders: the radial mirror across the curved surface, flat caps as a box's
+//!   faces (`super::cylinder`, which makes their candidates).
 //!
 //! A normal is valid when its ghost node is not inside the walls: farther than `0.75 dp` from
 //! every wall particle (a ghost node in the fluid is at least `dp` from the walls on a lattice,

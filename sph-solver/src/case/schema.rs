@@ -247,7 +247,7 @@ fn default_cfl() -> f64 {
     0.2
 }
 
-/// The geometry, built by the program from boxes.
+/// The geometry, built by the program from boxes and cylinders.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Default)]
 #[serde(deny_unknown_fields)]
 pub struct Geometry {
@@ -260,6 +260,10 @@ pub struct Geometry {
     /// Solid boxes filled with wall particles (obstacles).
     #[serde(default)]
     pub walls: Vec<WallBox>,
+    /// Circles (2D) and cylinders (3D) of wall particles in concentric rings: solid obstacles,
+    /// or circular tanks with `inside: true`.
+    #[serde(default)]
+    pub cylinders: Vec<Cylinder>,
 }
 
 /// A box of fluid on a lattice of spacing `dp`, particle centres `dp/2` inside its faces.
@@ -311,6 +315,38 @@ pub struct WallBox {
     pub min: Vec<f64>,
     /// Upper corner (m).
     pub max: Vec<f64>,
+}
+
+/// A circle (2D) or a cylinder (3D) of wall particles in concentric rings around its axis
+/// (`sph-solver/src/case/cylinder.rs`). `radius` is the wall surface: a solid obstacle
+/// (`inside: false`) has its rings at `radius - dp/2, radius - 3dp/2, ...` and displaces the
+/// fluid; a circular tank (`inside: true`) has them at `radius + dp/2, radius + 3dp/2, ...` and
+/// holds the fluid inside.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Cylinder {
+    /// A point of the axis (m), `dimension` components; in 3D the component along `axis` is not
+    /// used (`min` and `max` give the extent).
+    pub centre: Vec<f64>,
+    /// Radius of the wall surface (m).
+    pub radius: f64,
+    /// Number of wall layers (rings) on the wall side of the surface (default 3).
+    #[serde(default = "default_layers")]
+    pub layers: u32,
+    /// 3D only: the axis, 0 (x), 1 (y) or 2 (z) (default 1: the extrusion of a 2D circle, whose
+    /// plane is x and the vertical).
+    #[serde(default)]
+    pub axis: Option<u8>,
+    /// 3D only, required: the lower end of the cylinder along `axis` (m).
+    #[serde(default)]
+    pub min: Option<f64>,
+    /// 3D only, required: the upper end of the cylinder along `axis` (m).
+    #[serde(default)]
+    pub max: Option<f64>,
+    /// `true`: a circular tank, the fluid inside (default `false`: a solid obstacle, the fluid
+    /// outside).
+    #[serde(default)]
+    pub inside: bool,
 }
 
 /// An axis-aligned box.
