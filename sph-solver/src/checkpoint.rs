@@ -98,8 +98,14 @@ type Read<T> = Result<T, CheckpointError>;
 
 impl Reader<'_> {
     fn take(&mut self, n: usize) -> Read<&[u8]> {
-        let end = self.at.checked_add(n).ok_or(CheckpointError::Corrupt("length overflow"))?;
-        let s = self.bytes.get(self.at..end).ok_or(CheckpointError::Corrupt("cut short"))?;
+        let end = self
+            .at
+            .checked_add(n)
+            .ok_or(CheckpointError::Corrupt("length overflow"))?;
+        let s = self
+            .bytes
+            .get(self.at..end)
+            .ok_or(CheckpointError::Corrupt("cut short"))?;
         self.at = end;
         Ok(s)
     }
@@ -177,7 +183,15 @@ where
     fn fingerprint(&self) -> (String, [f64; 4]) {
         let p = &self.params;
         (
-            format!("{}D {} {} {} {} {}", V::DIM, K::NAME, D::NAME, self.wall_model.name(), Vi::NAME, G::ACTIVE),
+            format!(
+                "{}D {} {} {} {} {}",
+                V::DIM,
+                K::NAME,
+                D::NAME,
+                self.wall_model.name(),
+                Vi::NAME,
+                G::ACTIVE
+            ),
             [p.dp, p.h, p.c0, p.mass],
         )
     }
@@ -296,8 +310,10 @@ where
             return Err(CheckpointError::Corrupt("trailing bytes"));
         }
         // rebuild the grids from the restored (already sorted) order
-        self.sort_walls().map_err(|_| CheckpointError::Corrupt("wall positions"))?;
-        self.sort_fluid().map_err(|_| CheckpointError::Corrupt("fluid positions"))?;
+        self.sort_walls()
+            .map_err(|_| CheckpointError::Corrupt("wall positions"))?;
+        self.sort_fluid()
+            .map_err(|_| CheckpointError::Corrupt("fluid positions"))?;
         Ok(())
     }
 }

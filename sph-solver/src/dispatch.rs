@@ -5,9 +5,9 @@
 
 use crate::body_force::{BodyForce, Gravity, NoBodyForce};
 use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, Setup, ViscosityKind};
+use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
-use crate::checkpoint::CheckpointError;
 use crate::error::SolverError;
 use crate::integrate::StepReport;
 use crate::params::Params;

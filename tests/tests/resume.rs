@@ -26,16 +26,35 @@ fn run_both_ways(s: &Setup, steps: usize) {
     assert_eq!(a.id, b.id, "{}", straight.describe());
     let bits3 = |v: &Vec<[f64; 3]>| v.iter().flat_map(|x| x.map(f64::to_bits)).collect::<Vec<_>>();
     let bits = |v: &Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert!(bits3(&a.pos) == bits3(&b.pos), "positions differ: {}", straight.describe());
-    assert!(bits3(&a.vel) == bits3(&b.vel), "velocities differ: {}", straight.describe());
-    assert!(bits(&a.rho) == bits(&b.rho), "densities differ: {}", straight.describe());
-    assert!(bits(&a.press) == bits(&b.press), "pressures differ: {}", straight.describe());
+    assert!(
+        bits3(&a.pos) == bits3(&b.pos),
+        "positions differ: {}",
+        straight.describe()
+    );
+    assert!(
+        bits3(&a.vel) == bits3(&b.vel),
+        "velocities differ: {}",
+        straight.describe()
+    );
+    assert!(
+        bits(&a.rho) == bits(&b.rho),
+        "densities differ: {}",
+        straight.describe()
+    );
+    assert!(
+        bits(&a.press) == bits(&b.press),
+        "pressures differ: {}",
+        straight.describe()
+    );
     assert_eq!(straight.diagnostics().step, resumed.diagnostics().step);
 }
 
 #[test]
 fn symplectic_dbc_dam_break_resumes_bitwise() {
-    run_both_ways(&bundled("dambreak2d_coarse.ron", &[("dp: 0.02", "dp: 0.04")]), 300);
+    run_both_ways(
+        &bundled("dambreak2d_coarse.ron", &[("dp: 0.02", "dp: 0.04")]),
+        300,
+    );
 }
 
 #[test]
@@ -44,7 +63,10 @@ fn verlet_dam_break_resumes_bitwise() {
     // Euler steps (every 40)
     let s = bundled(
         "dambreak2d_coarse.ron",
-        &[("dp: 0.02", "dp: 0.04"), ("integrator: Symplectic", "integrator: Verlet")],
+        &[
+            ("dp: 0.02", "dp: 0.04"),
+            ("integrator: Symplectic", "integrator: Verlet"),
+        ],
     );
     assert_eq!(s.case.integrator, sph_solver::Integrator::Verlet);
     run_both_ways(&s, 301);
@@ -55,7 +77,10 @@ fn rolling_tank_with_mdbc_and_green_resumes_bitwise() {
     // moving walls (their order after re-sorting), mDBC and a gradient pre-pass
     let s = bundled(
         "sloshing2d.ron",
-        &[("scheme: Fourtakas, delta: 0.1", "scheme: Green"), ("dp: 0.01", "dp: 0.02")],
+        &[
+            ("scheme: Fourtakas, delta: 0.1", "scheme: Green"),
+            ("dp: 0.01", "dp: 0.02"),
+        ],
     );
     assert_eq!(s.case.ddt.scheme, sph_solver::case::DdtScheme::Green);
     run_both_ways(&s, 400);

@@ -48,7 +48,11 @@ fn standing_wave_period_matches_linear_theory() {
         }
     }
     let swing = series.iter().map(|p| (p.1 - mean).abs()).fold(0.0, f64::max);
-    assert!(crossings.len() >= 6, "{} crossings: the water does not slosh", crossings.len());
+    assert!(
+        crossings.len() >= 6,
+        "{} crossings: the water does not slosh",
+        crossings.len()
+    );
     let period = 2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let err = (period - t1) / t1;
     println!(
@@ -57,5 +61,9 @@ fn standing_wave_period_matches_linear_theory() {
         100.0 * err,
         1e3 * swing
     );
-    assert!(err.abs() < 0.03, "period {period} s is {:.2} % from {t1} s", 100.0 * err);
+    assert!(
+        err.abs() < 0.03,
+        "period {period} s is {:.2} % from {t1} s",
+        100.0 * err
+    );
 }

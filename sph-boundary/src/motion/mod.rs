@@ -192,7 +192,10 @@ mod tests {
         };
         for t in [0.0, 1.2, 1.5, 100.0] {
             let p = m.pose(t);
-            assert!(p.displacement[0].abs() < 1e-15 && p.velocity[0].abs() < 1e-15, "t = {t}: {p:?}");
+            assert!(
+                p.displacement[0].abs() < 1e-15 && p.velocity[0].abs() < 1e-15,
+                "t = {t}: {p:?}"
+            );
         }
         // halfway: the largest excursion, 2 A
         assert!((m.pose(0.6).displacement[0] - 0.02).abs() < 1e-15);
