@@ -219,3 +219,69 @@ fn motion_errors_name_the_field() {
     )
     .unwrap();
 }
+
+/// The bundled flume (`cases/wave_flume2d.ron`) at dp = 0.04 m (the piston widened to three
+/// layers) for 1.5 s, the paddle ramping up: the piston's front face follows Biesel's paddle law
+/// `X(t) = r(t) (S/2) sin(omega t)` (S = 0.1658 m, ramp over one period), and no fluid particle
+/// gets behind it: every fluid centre stays ahead of the front layer's centres, `dp/2` behind the
+/// paddle face.
+#[test]
+fn piston_flume_follows_biesel_and_keeps_the_water_in_front() {
+    let s = bundled(
+        "wave_flume2d.ron",
+        &[
+            ("dp: 0.02", "dp: 0.04"),
+            (
+                "min: [-0.06, 0.0], max: [0.0, 1.2]",
+                "min: [-0.12, 0.0], max: [0.0, 1.2]",
+            ),
+        ],
+    );
+    let dp = s.case.dp;
+    let piston = s.wall_groups.iter().position(|g| g.name == "piston").unwrap();
+    let law = match &s.wall_groups[piston].motion {
+        Some(sph_boundary::motion::WallMotion::Piston(p)) => *p,
+        other => panic!("{other:?}"),
+    };
+    assert!((law.stroke - 0.1658).abs() < 5e-5, "S = {}", law.stroke);
+    let n_fluid = s.particles.fluid_pos.len() as u32;
+    let mut sim = build_simulation(&s).unwrap();
+    let mut next = 0.05;
+    let mut checks = 0;
+    while sim.time() < 1.5 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+        if sim.time() < next {
+            continue;
+        }
+        next += 0.05;
+        checks += 1;
+        let (x_paddle, _) = law.displacement(sim.time());
+        let snap = sim.snapshot();
+        let mut front = f64::MIN;
+        for i in 0..snap.pos.len() {
+            if snap.kind[i] == KIND_WALL
+                && s.particles.wall_group[(snap.id[i] - n_fluid) as usize] as usize == piston
+            {
+                front = front.max(snap.pos[i][0]);
+            }
+        }
+        assert!(
+            (front - (x_paddle - 0.5 * dp)).abs() < 1e-12,
+            "t = {}: front layer at {front}, law {}",
+            sim.time(),
+            x_paddle - 0.5 * dp
+        );
+        for i in 0..snap.pos.len() {
+            if snap.kind[i] == KIND_FLUID {
+                assert!(
+                    snap.pos[i][0] > front,
+                    "t = {}: fluid particle {} at x = {} is behind the paddle's front layer ({front})",
+                    sim.time(),
+                    snap.id[i],
+                    snap.pos[i][0]
+                );
+            }
+        }
+    }
+    assert!(checks >= 29);
+}
