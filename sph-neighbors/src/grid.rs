@@ -1,7 +1,11 @@
 //! The cell-linked grid: cells of side equal to the support radius, filled by a counting sort.
 
+mod periodic_query;
+
 use rayon::prelude::*;
 use sph_kernels::{Real, Vector};
+
+use crate::periodic::PeriodicAxis;
 
 /// Why a grid could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -20,6 +24,47 @@ pub enum GridError {
         /// The limit set with [`CellGrid::with_max_cells`].
         limit: usize,
     },
+    /// [`CellGrid::set_periodic`] named an axis the vector type does not have.
+    #[error("axis {axis} does not exist in {dim} dimensions")]
+    BadAxis {
+        /// The axis asked for.
+        axis: usize,
+        /// `V::DIM`.
+        dim: usize,
+    },
+    /// A period with a non-finite end, or empty (`hi <= lo`).
+    #[error("the period [{lo}, {hi}) of axis {axis} is empty or not finite")]
+    BadPeriod {
+        /// The axis.
+        axis: usize,
+        /// Lower end asked for.
+        lo: f64,
+        /// Upper end asked for.
+        hi: f64,
+    },
+    /// A period shorter than three support radii: the cells `-1, 0, +1` around a particle would
+    /// not be distinct, and a neighbour could be found through two images.
+    #[error(
+        "the period of axis {axis} (length {length}) holds fewer than 3 cells of the support radius \
+         {cell_size}: the neighbour cells -1, 0, +1 would not be distinct"
+    )]
+    PeriodTooShort {
+        /// The axis.
+        axis: usize,
+        /// `hi - lo`.
+        length: f64,
+        /// The cell size (support radius) of the grid.
+        cell_size: f64,
+    },
+    /// An included particle lies outside `[lo, hi)` on a periodic axis; wrap positions with
+    /// [`CellGrid::wrap`] before sorting.
+    #[error("particle {index} lies outside the period of axis {axis} (wrap it with CellGrid::wrap first)")]
+    OutsidePeriod {
+        /// Index of the particle in the array passed to [`CellGrid::sort`].
+        index: usize,
+        /// The periodic axis it is outside of.
+        axis: usize,
+    },
 }
 
 /// A uniform grid of cubic cells over the bounding box of the included particles.
@@ -29,6 +74,11 @@ pub enum GridError {
 /// caller reorders its particle arrays with it (see [`crate::permute`]) so that the particles of a
 /// cell, and of a row of cells, are contiguous in memory. Excluded particles go to the end, in
 /// their previous order, and are never yielded as neighbours.
+///
+/// Any subset of the axes can be made periodic with [`CellGrid::set_periodic`]: along such an
+/// axis the grid spans exactly the period `[lo, hi)`, its cells wrap around, and the
+/// displacements yielded are minimum images (see [`CellGrid::set_periodic`]). The other axes
+/// follow the particle bounds as without periodicity.
 #[derive(Clone, Debug)]
 pub struct CellGrid<V: Vector> {
     cell_size: V::Real,
@@ -41,6 +91,10 @@ pub struct CellGrid<V: Vector> {
     cell_of: Vec<u32>,
     order: Vec<u32>,
     n_active: usize,
+    /// The period of each axis, `None` where it is not periodic.
+    periodic: [Option<PeriodicAxis<V::Real>>; 3],
+    /// Any entry of `periodic` set: the only test the non-periodic paths pay.
+    any_periodic: bool,
 }
 
 const EXCLUDED: u32 = u32::MAX;
@@ -58,7 +112,77 @@ impl<V: Vector> CellGrid<V> {
             cell_of: Vec::new(),
             order: Vec::new(),
             n_active: 0,
+            periodic: [None; 3],
+            any_periodic: false,
         }
+    }
+
+    /// Makes axis `axis` periodic with period `[lo, hi)`, `L = hi - lo`.
+    ///
+    /// Along this axis the grid spans exactly `[lo, hi)` with `n = floor(L / cell_size)` cells
+    /// of side `L / n` (at least the support radius, so at most `4/3` of it), and the cells at
+    /// the two ends are neighbours. [`CellGrid::sort`] then requires every included particle to
+    /// lie in `[lo, hi)` on this axis (wrap positions first with [`CellGrid::wrap`]), and
+    /// [`CellGrid::for_each_neighbor`] yields minimum-image displacements: on this axis the
+    /// component of `x - x_j` is moved by `-L` above `L / 2` and by `+L` below `-L / 2`, so
+    /// `|r| <= L / 2`, and `r^2` is the squared length of that displacement.
+    ///
+    /// `n >= 3` is required (else [`GridError::PeriodTooShort`]): then `L >= 3 cell_size`, the
+    /// cells `-1, 0, +1` around a particle are three distinct cells, and at most one image of a
+    /// particle lies within the support radius, the minimum one, so each neighbour is yielded
+    /// once. Other errors: [`GridError::BadAxis`] for `axis >= V::DIM`, [`GridError::BadPeriod`]
+    /// for a non-finite or empty period. Setting the same axis again replaces its period.
+    ///
+    /// The last sort is discarded (the grid answers no query until the next [`CellGrid::sort`]),
+    /// since its cells were laid out for the old periods.
+    pub fn set_periodic(&mut self, axis: usize, lo: V::Real, hi: V::Real) -> Result<(), GridError> {
+        if axis >= V::DIM {
+            return Err(GridError::BadAxis { axis, dim: V::DIM });
+        }
+        self.periodic[axis] = Some(PeriodicAxis::new(axis, lo, hi, self.cell_size)?);
+        self.any_periodic = true;
+        self.discard_sort();
+        Ok(())
+    }
+
+    /// Makes axis `axis` non-periodic again (no-op if it was not, or does not exist). Like
+    /// [`CellGrid::set_periodic`], discards the last sort.
+    pub fn clear_periodic(&mut self, axis: usize) {
+        if axis < V::DIM && self.periodic[axis].is_some() {
+            self.periodic[axis] = None;
+            self.any_periodic = self.periodic.iter().any(Option::is_some);
+            self.discard_sort();
+        }
+    }
+
+    /// The period `(lo, hi)` of axis `axis`, or `None` if it is not periodic.
+    pub fn periodic(&self, axis: usize) -> Option<(V::Real, V::Real)> {
+        self.periodic.get(axis).copied().flatten().map(|p| (p.lo, p.hi))
+    }
+
+    /// `x` moved by whole periods into `[lo, hi)` on every periodic axis; the other components
+    /// are unchanged. A component already in its period keeps its exact value, `hi` becomes
+    /// `lo`, and the result is always `< hi` despite round-off: `v - floor((v - lo) / L) L`
+    /// that rounds onto `hi` (or below `lo`) is corrected by one period, and a coordinate so far
+    /// away that the period is below its rounding error (~1e16 periods) goes to `lo`.
+    /// Non-finite components are returned as they are, for [`CellGrid::sort`] to report.
+    #[inline]
+    pub fn wrap(&self, x: V) -> V {
+        if !self.any_periodic {
+            return x;
+        }
+        V::from_fn(|d| match &self.periodic[d] {
+            Some(p) => p.wrap(x.get(d)),
+            None => x.get(d),
+        })
+    }
+
+    /// An empty grid state, valid for queries (which find nothing) until the next sort.
+    fn discard_sort(&mut self) {
+        self.dims = [1; 3];
+        self.cell_start.clear();
+        self.cell_start.extend_from_slice(&[0, 0]);
+        self.n_active = 0;
     }
 
     /// Sets the largest number of cells the grid may use (default 2^28).
@@ -68,12 +192,19 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// Reserves room for a grid over the box `[lo, hi]` and `particles` particles, so that later
-    /// sorts within those bounds allocate nothing (the solver reserves its whole domain).
+    /// sorts within those bounds allocate nothing (the solver reserves its whole domain). On a
+    /// periodic axis the box is the period, whatever `lo` and `hi` say.
     pub fn reserve(&mut self, lo: V, hi: V, particles: usize) {
         let mut cells = 1usize;
         for d in 0..V::DIM {
-            let extent = ((hi.get(d) - lo.get(d)) * self.inv_cell).to_f64().max(0.0);
-            cells = cells.saturating_mul(extent.floor() as usize + 2);
+            let along = match &self.periodic[d] {
+                Some(p) => p.cells,
+                None => {
+                    let extent = ((hi.get(d) - lo.get(d)) * self.inv_cell).to_f64().max(0.0);
+                    extent.floor() as usize + 2
+                }
+            };
+            cells = cells.saturating_mul(along);
         }
         let cells = cells.min(self.max_cells);
         self.cell_start.reserve(cells + 1);
@@ -86,7 +217,8 @@ impl<V: Vector> CellGrid<V> {
         self.cell_size
     }
 
-    /// Number of cells along each axis (the unused third axis is 1 in 2D).
+    /// Number of cells along each axis (the unused third axis is 1 in 2D; a periodic axis has
+    /// `floor((hi - lo) / cell_size)` once sorted).
     pub fn dims(&self) -> [usize; 3] {
         self.dims
     }
@@ -102,6 +234,10 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// Rebuilds the grid over `positions`. Particles with `excluded[i] == true` are left out.
+    ///
+    /// An included particle outside `[lo, hi)` on a periodic axis is an error
+    /// ([`GridError::OutsidePeriod`], naming the first one; a non-finite position is reported
+    /// first as [`GridError::NonFinite`]): the caller wraps positions with [`CellGrid::wrap`].
     ///
     /// Returns the permutation (new index to old index). The grid is valid for `positions`
     /// reordered by it; until the caller reorders, neighbour queries are meaningless.
@@ -120,6 +256,9 @@ impl<V: Vector> CellGrid<V> {
         if let Some(bad) = (0..n).find(|&i| !is_excluded(i) && !positions[i].is_finite()) {
             return Err(GridError::NonFinite { index: bad });
         }
+        if self.any_periodic {
+            self.check_in_periods(positions, excluded)?;
+        }
         let any = lo.get(0) <= hi.get(0);
         let mut dims = [1usize; 3];
         if any {
@@ -129,6 +268,16 @@ impl<V: Vector> CellGrid<V> {
                 *dim = (extent.floor() as usize).saturating_add(1);
             }
             self.origin = lo;
+        }
+        if self.any_periodic {
+            // periodic axes span their period, whatever the particles
+            for (d, dim) in dims.iter_mut().enumerate().take(V::DIM) {
+                if let Some(p) = &self.periodic[d] {
+                    *dim = p.cells;
+                }
+            }
+            let origin = self.origin;
+            self.origin = V::from_fn(|d| self.periodic[d].map_or(origin.get(d), |p| p.lo));
         }
         let cells = dims
             .iter()
@@ -144,17 +293,33 @@ impl<V: Vector> CellGrid<V> {
 
         self.cell_of.resize(n, 0);
         let (origin, inv, dims) = (self.origin, self.inv_cell, self.dims);
-        self.cell_of
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(4096)
-            .for_each(|(i, c)| {
-                *c = if is_excluded(i) {
-                    EXCLUDED
-                } else {
-                    cell_index::<V>(positions[i], origin, inv, dims) as u32
-                }
-            });
+        if self.any_periodic {
+            // per-axis inverse cell side: `n / L` on periodic axes
+            let inv_axes = self.inv_axes();
+            self.cell_of
+                .par_iter_mut()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(i, c)| {
+                    *c = if is_excluded(i) {
+                        EXCLUDED
+                    } else {
+                        cell_index_axes::<V>(positions[i], origin, inv_axes, dims) as u32
+                    }
+                });
+        } else {
+            self.cell_of
+                .par_iter_mut()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(i, c)| {
+                    *c = if is_excluded(i) {
+                        EXCLUDED
+                    } else {
+                        cell_index::<V>(positions[i], origin, inv, dims) as u32
+                    }
+                });
+        }
 
         // counting sort: stable, serial (cheap next to the force loop)
         self.cell_start.clear();
@@ -194,11 +359,19 @@ impl<V: Vector> CellGrid<V> {
     /// `x` (strictly closer), reading the reordered `positions`. `x` may lie outside the grid
     /// (a query from another particle set). A particle at `x` itself is yielded too, with
     /// distance zero: the caller skips it by index.
+    ///
+    /// With periodic axes, `x` is first wrapped into the periods ([`CellGrid::wrap`]; a
+    /// coordinate already inside keeps its value), the cell window wraps around the period,
+    /// and `x - x_j` is the minimum image (see [`CellGrid::set_periodic`]). A non-finite
+    /// coordinate on a periodic axis finds nothing.
     #[inline(always)]
     pub fn for_each_neighbor<F>(&self, x: V, positions: &[V], mut f: F)
     where
         F: FnMut(usize, V, V::Real),
     {
+        if self.any_periodic {
+            return self.for_each_neighbor_periodic(x, positions, f);
+        }
         let support2 = self.cell_size * self.cell_size;
         let rel = (x - self.origin) * self.inv_cell;
         let mut lo = [0isize; 3];
@@ -236,6 +409,48 @@ impl<V: Vector> CellGrid<V> {
             }
         }
     }
+}
+
+impl<V: Vector> CellGrid<V> {
+    /// The first included particle outside its period on a periodic axis, as an error.
+    fn check_in_periods(&self, positions: &[V], excluded: Option<&[bool]>) -> Result<(), GridError> {
+        for (index, x) in positions.iter().enumerate() {
+            if excluded.is_some_and(|e| e[index]) {
+                continue;
+            }
+            for d in 0..V::DIM {
+                if let Some(p) = &self.periodic[d] {
+                    if !p.contains(x.get(d)) {
+                        return Err(GridError::OutsidePeriod { index, axis: d });
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The inverse cell side along each axis: `n / L` on periodic axes, `1 / cell_size` else.
+    fn inv_axes(&self) -> [V::Real; 3] {
+        let mut inv = [self.inv_cell; 3];
+        for (i, p) in inv.iter_mut().zip(&self.periodic) {
+            if let Some(p) = p {
+                *i = p.inv;
+            }
+        }
+        inv
+    }
+}
+
+/// [`cell_index`] with its own inverse cell side per axis (periodic grids).
+#[inline(always)]
+fn cell_index_axes<V: Vector>(x: V, origin: V, inv: [V::Real; 3], dims: [usize; 3]) -> usize {
+    let mut c = [0usize; 3];
+    for d in 0..V::DIM {
+        let rel = (x.get(d) - origin.get(d)) * inv[d];
+        // a coordinate just below hi may round up to the last face: it belongs to the last cell
+        c[d] = (rel.to_f64().floor().max(0.0) as usize).min(dims[d] - 1);
+    }
+    (c[2] * dims[1] + c[1]) * dims[0] + c[0]
 }
 
 #[inline(always)]

@@ -7,6 +7,10 @@
 //! the inner loop walks memory in order. The grid follows the particle bounds every rebuild, and
 //! excluded particles (left the domain, for example) are moved to the end and never yielded.
 //!
+//! Axes can be made periodic ([`CellGrid::set_periodic`]): the grid then spans the period on
+//! that axis, the neighbour cells wrap around it, and the displacements yielded are minimum
+//! images. The period must hold at least three cells, so that each neighbour is found once.
+//!
 //! The query [`CellGrid::for_each_neighbor`] takes a generic closure, which inlines into the
 //! caller's loop: no boxed closure, no allocation.
 //!
@@ -27,6 +31,7 @@
 #![warn(missing_docs)]
 
 mod grid;
+mod periodic;
 mod permute;
 
 pub use grid::{CellGrid, GridError};

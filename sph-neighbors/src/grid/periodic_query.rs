@@ -1,0 +1,107 @@
+//! The neighbour query of a grid with periodic axes: the cell window wraps around each period
+//! and displacements are minimum images.
+
+use sph_kernels::{Real, Vector};
+
+use super::CellGrid;
+use crate::periodic::wrapped_window;
+
+impl<V: Vector> CellGrid<V> {
+    /// [`CellGrid::for_each_neighbor`] when some axis is periodic.
+    ///
+    /// Per axis the window is up to two ranges of cells (two when it wraps around a period);
+    /// along `x` each range is one contiguous run of particles, as in the non-periodic query.
+    /// The half-width of the window, in cells, is `1 + 16 eps (n + 1)` on a periodic axis of `n`
+    /// cells: besides the rounding of the cell coordinates (a few ulps of `c <= n`, as in the
+    /// non-periodic query), the displacement across the period, `fl(x - x_j) -+ L`, carries the
+    /// rounding error of `x - x_j ~ L`, up to `eps L / 2`, which is `eps n / 2` cells (the
+    /// correction by `L` itself is exact, Sterbenz). Cells are at least `cell_size` wide, so one
+    /// cell of half-width covers the support.
+    #[inline]
+    pub(super) fn for_each_neighbor_periodic<F>(&self, x: V, positions: &[V], mut f: F)
+    where
+        F: FnMut(usize, V, V::Real),
+    {
+        const EMPTY: (isize, isize) = (1, 0);
+        let support2 = self.cell_size * self.cell_size;
+        let x = self.wrap(x);
+        let mut window = [[(0isize, 0isize), EMPTY]; 3];
+        // the minimum image per axis: `L` and `L / 2`; an infinite `L / 2` on the other axes
+        // leaves their components as they are, with no test of which axes are periodic per pair
+        let mut len = [V::Real::ZERO; 3];
+        let mut half = [V::Real::from_f64(f64::INFINITY); 3];
+        for (d, w) in window.iter_mut().enumerate().take(V::DIM) {
+            let n = self.dims[d];
+            let xd = x.get(d);
+            match &self.periodic[d] {
+                Some(p) => {
+                    len[d] = p.len;
+                    half[d] = p.half;
+                    if !xd.is_finite() {
+                        return;
+                    }
+                    // `x` is in the period, so 0 <= c <= n
+                    let c = ((xd - p.lo) * p.inv).to_f64();
+                    let slack = 1.0 + 16.0 * f64::EPSILON * (n as f64 + 1.0);
+                    *w = wrapped_window(c, slack, n);
+                }
+                None => {
+                    // as in the non-periodic query
+                    let n = n as isize;
+                    let c = ((xd - self.origin.get(d)) * self.inv_cell)
+                        .to_f64()
+                        .clamp(-4.0, n as f64 + 4.0);
+                    let slack = 1.0 + 8.0 * f64::EPSILON * (c.abs() + 1.0);
+                    let lo = ((c - slack).floor() as isize).max(0);
+                    let hi = ((c + slack).floor() as isize).min(n - 1);
+                    if lo > hi {
+                        return;
+                    }
+                    *w = [(lo, hi), EMPTY];
+                }
+            }
+        }
+        let (nx, ny) = (self.dims[0], self.dims[1]);
+        for &(za, zb) in &window[2] {
+            for cz in za..=zb {
+                for &(ya, yb) in &window[1] {
+                    for cy in ya..=yb {
+                        let row = (cz as usize * ny + cy as usize) * nx;
+                        for &(xa, xb) in &window[0] {
+                            if xa > xb {
+                                continue;
+                            }
+                            let start = self.cell_start[row + xa as usize] as usize;
+                            let end = self.cell_start[row + xb as usize + 1] as usize;
+                            for (j, &xj) in positions[start..end].iter().enumerate() {
+                                let r = min_image(x - xj, len, half);
+                                let r2 = r.length_squared();
+                                if r2 < support2 {
+                                    f(start + j, r, r2);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The minimum image of a displacement `r = x - x_j` between two points inside the periods
+/// (so `|r_d| < L_d`): per axis `r - L` above `L / 2`, `r + L` below `-L / 2`, else `r`
+/// (`half = inf` on a non-periodic axis). Within the support there is at most one image when
+/// `L >= 3 cell_size`, and it is this one, since `cell_size <= L / 3 < L / 2`.
+#[inline(always)]
+fn min_image<V: Vector>(r: V, len: [V::Real; 3], half: [V::Real; 3]) -> V {
+    V::from_fn(|d| {
+        let v = r.get(d);
+        if v > half[d] {
+            v - len[d]
+        } else if v < -half[d] {
+            v + len[d]
+        } else {
+            v
+        }
+    })
+}
