@@ -117,6 +117,13 @@ fn main() -> ExitCode {
                         s.outputs,
                         out_dir.display()
                     );
+                    if s.probe_rows > 0 {
+                        eprintln!(
+                            "{} probe rows in {}",
+                            s.probe_rows,
+                            out_dir.join("probes.csv").display()
+                        );
+                    }
                     if s.excluded_domain + s.excluded_density > 0 {
                         eprintln!(
                             "warning: {} fluid particles were excluded ({} left the domain, {} left the density limits); see the CSV",

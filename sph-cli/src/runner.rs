@@ -1,9 +1,11 @@
 //! Runs a case to its end time, writing output at every interval.
 
-use crate::output::{OutputError, OutputWriter};
+use crate::output::{OutputError, OutputWriter, ProbeWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use sph_solver::case::ProbeSettings;
+use sph_solver::probe::probe_columns;
 use sph_solver::{build_simulation, Setup, Simulation, SolverError};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
@@ -28,6 +30,8 @@ pub struct RunSummary {
     pub time: f64,
     /// Output files written.
     pub outputs: usize,
+    /// Rows written to `probes.csv` (0 when the case has no probes).
+    pub probe_rows: usize,
     /// Wall-clock seconds.
     pub wall_seconds: f64,
     /// Fluid particle-steps per wall second.
@@ -87,6 +91,7 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
     let mut out = OutputWriter::create(&opts.out_dir, &setup.case.name)?;
     let dir = opts.out_dir.display().to_string();
     out.write(&sim.snapshot(), &sim.diagnostics())?;
+    let mut probes = ProbeOutput::start(setup, &opts.out_dir, &*sim)?;
     let bar = progress_bar(opts.progress, t.end);
     let start = Instant::now();
     let mut next_output = t.output_interval;
@@ -118,6 +123,9 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
                 next_output += t.output_interval;
             }
         }
+        if let Some(p) = probes.as_mut() {
+            p.after_step(&*sim, report.time)?;
+        }
         if last_draw.elapsed().as_millis() >= 200 {
             last_draw = Instant::now();
             let secs = start.elapsed().as_secs_f64().max(1e-9);
@@ -147,10 +155,56 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
         steps,
         time: sim.time(),
         outputs: out.count(),
+        probe_rows: probes.as_ref().map_or(0, |p| p.writer.rows()),
         wall_seconds: secs,
         particle_steps_per_second: particle_steps / secs.max(1e-9),
         interrupted,
     })
+}
+
+/// The probes of a run: their settings, `probes.csv`, the next sample time and the reused buffer of
+/// values.
+struct ProbeOutput<'a> {
+    settings: &'a ProbeSettings,
+    writer: ProbeWriter,
+    next: f64,
+    values: Vec<Option<f64>>,
+}
+
+impl<'a> ProbeOutput<'a> {
+    /// Creates `probes.csv` and writes the row of the initial state; `None` without probes.
+    fn start(setup: &'a Setup, dir: &Path, sim: &dyn Simulation) -> Result<Option<Self>, OutputError> {
+        let Some(settings) = setup.case.probes.as_ref() else {
+            return Ok(None);
+        };
+        let mut p = Self {
+            settings,
+            writer: ProbeWriter::create(dir, &probe_columns(settings, setup.dim))?,
+            next: settings.interval,
+            values: Vec::new(),
+        };
+        p.sample(sim)?;
+        Ok(Some(p))
+    }
+
+    /// Writes a row after the first step that reaches each multiple of the interval (as the VTU
+    /// outputs: steps are not shortened to land on it, the row gives the step's time).
+    fn after_step(&mut self, sim: &dyn Simulation, time: f64) -> Result<(), OutputError> {
+        let interval = self.settings.interval;
+        let eps = 1e-9 * interval;
+        if time >= self.next - eps {
+            self.sample(sim)?;
+            while self.next <= time + eps {
+                self.next += interval;
+            }
+        }
+        Ok(())
+    }
+
+    fn sample(&mut self, sim: &dyn Simulation) -> Result<(), OutputError> {
+        sim.sample_probes(self.settings, &mut self.values);
+        self.writer.write(sim.time(), &self.values)
+    }
 }
 
 fn progress_bar(show: bool, end: f64) -> ProgressBar {

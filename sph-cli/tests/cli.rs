@@ -65,3 +65,71 @@ fn a_bad_case_exits_non_zero_with_its_location() {
     assert!(!out_dir.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn run_writes_the_probe_csv() {
+    // 16 fluid particles in a small tank for 5 ms (about ten steps): probes every millisecond
+    let dir = std::env::temp_dir().join(format!("sph-cli-probes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("tiny.ron");
+    std::fs::write(
+        &path,
+        r#"(
+    dimension: 2, dp: 0.05,
+    sound_speed: CoefSound(coef: 20.0),
+    time: (end: 0.005, output_interval: 0.005),
+    geometry: (
+        fluid: [(min: [0.0, 0.0], max: [0.2, 0.2], hydrostatic: true)],
+        tanks: [(min: [0.0, 0.0], max: [0.2, 0.3], layers: 2)],
+    ),
+    probes: (
+        interval: 0.001,
+        pressure: [(name: "p", at: [0.1, 0.1]), (name: "p_air", at: [0.1, 0.5])],
+        velocity: [(name: "u", at: [0.1, 0.1])],
+        elevation: [(name: "g", at: [0.1])],
+    ),
+)"#,
+    )
+    .unwrap();
+    let out_dir = dir.join("out");
+    let out = sph()
+        .args([
+            "run",
+            path.to_str().unwrap(),
+            "--quiet",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(out_dir.join("probes.csv")).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("time,p,p_air,u.x,u.y,g"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    // t = 0 and one row after each millisecond crossed: the run ends at or past 5 ms, so 6 rows
+    assert_eq!(rows.len(), 6, "{text}");
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row.len(), 6, "row {i}: {row:?}");
+        let t: f64 = row[0].parse().unwrap();
+        if i == 0 {
+            assert_eq!(t, 0.0);
+        } else {
+            assert!(t >= i as f64 * 0.001 * (1.0 - 1e-9), "row {i} at t = {t}");
+        }
+        // the probe 0.3 m above the water is dry: an empty field
+        assert_eq!(row[2], "", "row {i}");
+        // the others are wet: finite numbers
+        let wet: Vec<f64> = [1, 3, 4, 5].iter().map(|&k| row[k].parse().unwrap()).collect();
+        assert!(wet.iter().all(|x| x.is_finite()), "row {i}: {row:?}");
+        // the level stays within 0.5 dp of the still-water depth 0.2 m (measured 0.2093 m
+        // throughout: the 2D threshold crosses 0.19 dp above the surface)
+        assert!((wet[3] - 0.2).abs() < 0.5 * 0.05, "row {i}: level {}", wet[3]);
+    }
+    // before any step the water is hydrostatic: rho0 g 0.1 = 981 Pa at half depth (measured
+    // 980.83 Pa; the box is too small for the pressure to hold afterwards: 16 particles sag, the
+    // probe reads 105 Pa at 5 ms)
+    let p0: f64 = rows[0][1].parse().unwrap();
+    assert!((p0 - 981.0).abs() < 0.01 * 981.0, "p(0) = {p0}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

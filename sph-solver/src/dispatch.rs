@@ -4,7 +4,7 @@
 //! step is static.
 
 use crate::body_force::{BodyForce, Gravity, NoBodyForce};
-use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, Setup, ViscosityKind};
+use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, ProbeSettings, Setup, ViscosityKind};
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
 use crate::error::SolverError;
@@ -34,6 +34,10 @@ pub trait Simulation: Send {
     fn active_fluid(&self) -> usize;
     /// The monomorphised combination, e.g. `2D WendlandC2 Fourtakas DBC artificial gravity`.
     fn describe(&self) -> String;
+    /// Samples the probes at the current state into `out` (cleared first), one value per column
+    /// of [`probe_columns`](crate::probe::probe_columns), `None` where a probe is dry
+    /// ([`Solver::sample_probes`]).
+    fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>);
 }
 
 impl<V, K, D, B, Vi, G> Simulation for Solver<V, K, D, B, Vi, G>
@@ -62,6 +66,9 @@ where
     }
     fn active_fluid(&self) -> usize {
         self.fluid().n_active
+    }
+    fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>) {
+        Solver::sample_probes(self, probes, out)
     }
     fn describe(&self) -> String {
         format!(

@@ -41,6 +41,7 @@ mod forces;
 mod integrate;
 mod params;
 mod particles;
+pub mod probe;
 mod solver;
 mod viscosity;
 

@@ -1,6 +1,7 @@
 //! A time step allocates nothing (DBC and mDBC walls, a scheme with and without the gradient
-//! pre-pass): a counting global allocator sees no allocation during steps
-//! (after the first steps, which size the scratch buffers and rayon's work queues).
+//! pre-pass), nor does sampling the probes after it: a counting global allocator sees no
+//! allocation during steps and samples (after the first steps, which size the scratch buffers
+//! and rayon's work queues, and the first sample, which sizes the buffer of values).
 //!
 //! The steps run on a rayon worker thread (`rayon::scope`), as `sph run` does: parallel loops
 //! started from outside the pool go through rayon's global injector, which allocates a block of
@@ -51,25 +52,39 @@ fn steps_allocate_nothing() {
                 ("integrator: Symplectic", &format!("integrator: {integrator}")),
                 ("boundary: Dbc", &format!("boundary: {boundary}")),
                 ("scheme: Fourtakas", &format!("scheme: {ddt}")),
+                (
+                    "cfl: 0.2),",
+                    "cfl: 0.2),\n    probes: (interval: 0.01, \
+                     pressure: [(name: \"p\", at: [0.5, 1.0]), (name: \"p_dry\", at: [3.5, 0.1])], \
+                     velocity: [(name: \"u\", at: [0.5, 0.5])], \
+                     elevation: [(name: \"g\", at: [0.5]), (name: \"g_dry\", at: [3.0])]),",
+                ),
             ],
         );
+        let probes = s.case.probes.clone().unwrap();
+        let mut values = Vec::new();
         let mut sim = build_simulation(&s).unwrap();
         rayon::scope(|_| {
             // warm up: the first steps size the scratch buffers and rayon's queues
             for _ in 0..20 {
                 sim.step().unwrap();
             }
+            sim.sample_probes(&probes, &mut values);
             ALLOCATIONS.store(0, Ordering::SeqCst);
             COUNTING.store(true, Ordering::SeqCst);
             for _ in 0..200 {
                 sim.step().unwrap();
+                sim.sample_probes(&probes, &mut values);
             }
             COUNTING.store(false, Ordering::SeqCst);
         });
         let n = ALLOCATIONS.load(Ordering::SeqCst);
         assert_eq!(
             n, 0,
-            "{integrator} {boundary} {ddt}: {n} allocations in 200 steps"
+            "{integrator} {boundary} {ddt}: {n} allocations in 200 steps and samples"
         );
+        // the probes were sampled: the column in the water is wet, the one at x = 3.5 m dry
+        assert_eq!(values.len(), 6);
+        assert!(values[0].is_some() && values[1].is_none(), "{values:?}");
     }
 }

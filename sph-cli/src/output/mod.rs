@@ -1,10 +1,13 @@
-//! Output files: VTU per output time, the PVD series, and the CSV of global quantities.
+//! Output files: VTU per output time, the PVD series, the CSV of global quantities and the CSV of
+//! the probes.
 
 mod atomic;
+mod probes;
 mod pvd;
 mod vtu;
 
 pub use atomic::write_atomic;
+pub use probes::ProbeWriter;
 pub use pvd::render_pvd;
 pub use vtu::render_vtu;
 

@@ -4,6 +4,7 @@
 mod geometry;
 mod locate;
 pub mod normals;
+mod probes;
 mod schema;
 
 pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, BuiltParticles};
@@ -448,6 +449,9 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         }
         None => default_domain(&parts, dim, h),
     };
+    if let Some(p) = &case.probes {
+        probes::check_probes(&ck, p, dim, domain_min[dim - 1], domain_max[dim - 1])?;
+    }
     let n_total = parts.fluid_pos.len() + parts.wall_pos.len();
     if n_total >= u32::MAX as usize / 2 {
         return Err(ck.fail(

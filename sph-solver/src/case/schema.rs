@@ -54,6 +54,10 @@ pub struct Case {
     /// Density limits outside which fluid particles are excluded.
     #[serde(default)]
     pub limits: DensityLimits,
+    /// Pressure and velocity probes and free-surface gauges, sampled at their own interval
+    /// (default: none; docs/probes.md).
+    #[serde(default)]
+    pub probes: Option<ProbeSettings>,
 }
 
 fn default_rho0() -> f64 {
@@ -340,4 +344,47 @@ impl Default for DensityLimits {
             rho_max: 1300.0,
         }
     }
+}
+
+/// Probes sampled during a run and written to `probes.csv` (docs/probes.md).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeSettings {
+    /// Time between samples (s), independent of `time.output_interval`.
+    pub interval: f64,
+    /// Pressure probes: Shepard-interpolated pressure at a point.
+    #[serde(default)]
+    pub pressure: Vec<PointProbe>,
+    /// Velocity probes: Shepard-interpolated velocity (every component) at a point.
+    #[serde(default)]
+    pub velocity: Vec<PointProbe>,
+    /// Free-surface gauges: the water level along a vertical line.
+    #[serde(default)]
+    pub elevation: Vec<ElevationGauge>,
+}
+
+/// A probe at a fixed point.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PointProbe {
+    /// Column name in `probes.csv` (unique among all probes).
+    pub name: String,
+    /// The point (m), `dimension` components.
+    pub at: Vec<f64>,
+}
+
+/// A free-surface gauge: a vertical line searched from `from` up to `to`.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ElevationGauge {
+    /// Column name in `probes.csv` (unique among all probes).
+    pub name: String,
+    /// The horizontal coordinates of the line (m): `dimension - 1` components.
+    pub at: Vec<f64>,
+    /// Bottom of the searched range (m, default: the domain's bottom).
+    #[serde(default)]
+    pub from: Option<f64>,
+    /// Top of the searched range (m, default: the domain's top).
+    #[serde(default)]
+    pub to: Option<f64>,
 }

@@ -1,0 +1,104 @@
+//! Validation of the `probes` field: interval, points, gauge ranges and column names.
+
+use super::{CaseError, Checker, ProbeSettings};
+use crate::probe::velocity_suffixes;
+use std::collections::HashMap;
+
+/// Checks the probes against the dimension and the domain's vertical extent `[bottom, top]` (the
+/// default range of a gauge).
+pub(super) fn check_probes(
+    ck: &Checker<'_>,
+    probes: &ProbeSettings,
+    dim: usize,
+    bottom: f64,
+    top: f64,
+) -> Result<(), CaseError> {
+    ck.positive("probes.interval", probes.interval)?;
+    // every column name with the field that produced it, to report a clash at the second one
+    let mut columns: HashMap<String, String> = HashMap::new();
+    let mut claim = |field: &str, column: String| -> Result<(), CaseError> {
+        if column == "time" {
+            return Err(ck.fail(
+                field,
+                "`time` is the name of the first column; choose another".into(),
+            ));
+        }
+        match columns.get(&column) {
+            Some(first) => Err(ck.fail(
+                field,
+                format!("the column `{column}` is already taken by `{first}`: probe names must be unique"),
+            )),
+            None => {
+                columns.insert(column, field.to_string());
+                Ok(())
+            }
+        }
+    };
+    for (i, p) in probes.pressure.iter().enumerate() {
+        let f = format!("probes.pressure[{i}]");
+        check_name(ck, &format!("{f}.name"), &p.name)?;
+        ck.vector(&format!("{f}.at"), &p.at, dim)?;
+        claim(&format!("{f}.name"), p.name.clone())?;
+    }
+    for (i, p) in probes.velocity.iter().enumerate() {
+        let f = format!("probes.velocity[{i}]");
+        check_name(ck, &format!("{f}.name"), &p.name)?;
+        ck.vector(&format!("{f}.at"), &p.at, dim)?;
+        for s in velocity_suffixes(dim) {
+            claim(&format!("{f}.name"), format!("{}{s}", p.name))?;
+        }
+    }
+    for (i, g) in probes.elevation.iter().enumerate() {
+        let f = format!("probes.elevation[{i}]");
+        check_name(ck, &format!("{f}.name"), &g.name)?;
+        if g.at.len() != dim - 1 {
+            return Err(ck.fail(
+                &format!("{f}.at"),
+                format!(
+                    "needs the {} horizontal coordinate{} of the vertical line in a {dim}D case (got {} components)",
+                    dim - 1,
+                    if dim == 2 { "" } else { "s" },
+                    g.at.len()
+                ),
+            ));
+        }
+        if let Some(x) = g.at.iter().find(|x| !x.is_finite()) {
+            return Err(ck.fail(&format!("{f}.at"), format!("has a non-finite component ({x})")));
+        }
+        for (key, v) in [("from", g.from), ("to", g.to)] {
+            if let Some(v) = v.filter(|v| !v.is_finite()) {
+                return Err(ck.fail(&format!("{f}.{key}"), format!("must be finite (got {v})")));
+            }
+        }
+        let (from, to) = (g.from.unwrap_or(bottom), g.to.unwrap_or(top));
+        if to <= from {
+            let field = if g.to.is_some() { "to" } else { "from" };
+            return Err(ck.fail(
+                &format!("{f}.{field}"),
+                format!(
+                    "the searched range runs from {from} m up to {to} m: `to` must lie above `from` \
+                     (defaults: the domain's vertical extent {bottom} m to {top} m)"
+                ),
+            ));
+        }
+        claim(&format!("{f}.name"), g.name.clone())?;
+    }
+    Ok(())
+}
+
+/// A name is a CSV column header: non-empty, without separators, quotes or white space.
+fn check_name(ck: &Checker<'_>, field: &str, name: &str) -> Result<(), CaseError> {
+    if name.is_empty() {
+        return Err(ck.fail(field, "a probe needs a non-empty name (its CSV column)".into()));
+    }
+    if let Some(c) = name
+        .chars()
+        .find(|c| c.is_whitespace() || c.is_control() || matches!(c, ',' | '"' | '\'' | ';'))
+    {
+        return Err(ck.fail(
+            field,
+            format!("{name:?} contains {c:?}: a column name may not hold white space, commas, semicolons or quotes"),
+        ));
+    }
+    Ok(())
+}

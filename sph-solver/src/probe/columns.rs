@@ -1,0 +1,28 @@
+//! The CSV columns of a case's probes, in the order [`Simulation::sample_probes`] fills them.
+//!
+//! [`Simulation::sample_probes`]: crate::Simulation::sample_probes
+
+use crate::case::ProbeSettings;
+
+/// The suffixes of a velocity probe's columns, one per component in the case file's axis order:
+/// `.x`, `.y` in 2D (`y` vertical), `.x`, `.y`, `.z` in 3D (`z` vertical), as in the VTU output.
+pub fn velocity_suffixes(dim: usize) -> &'static [&'static str] {
+    if dim == 2 {
+        &[".x", ".y"]
+    } else {
+        &[".x", ".y", ".z"]
+    }
+}
+
+/// The column names, without `time`: every pressure probe (`NAME`), then every velocity probe
+/// (`NAME.x`, `NAME.y`[, `NAME.z`]), then every elevation gauge (`NAME`), each list in the case
+/// file's order.
+pub fn probe_columns(probes: &ProbeSettings, dim: usize) -> Vec<String> {
+    let mut cols = Vec::new();
+    cols.extend(probes.pressure.iter().map(|p| p.name.clone()));
+    for p in &probes.velocity {
+        cols.extend(velocity_suffixes(dim).iter().map(|s| format!("{}{s}", p.name)));
+    }
+    cols.extend(probes.elevation.iter().map(|g| g.name.clone()));
+    cols
+}

@@ -1,0 +1,30 @@
+//! Probes: pressure and velocity at points and the free-surface elevation along vertical lines,
+//! interpolated from the fluid particles of the current state (docs/probes.md).
+//!
+//! Every probe is a gather over the fluid particles within the kernel support `2h` of a point,
+//! using the cell grid the solver sorted the fluid into after its last step, so sampling costs a
+//! neighbour search per point and allocates nothing. Wall particles take no part: a probe sees
+//! the fluid only (as DualSPHysics's gauges do).
+//!
+//! - [`Solver::kernel_sum_at`](crate::Solver::kernel_sum_at): `Gamma(x) = sum_b V_b W(x - x_b)`,
+//!   `V_b = m / rho_b`, the fluid's volume fraction in the kernel (1 deep inside, 1/2 on a flat
+//!   surface, 0 far away);
+//! - [`Solver::pressure_at`](crate::Solver::pressure_at),
+//!   [`Solver::velocity_at`](crate::Solver::velocity_at): Shepard-normalised interpolation,
+//!   `None` (dry) where `Gamma < `[`DRY_KERNEL_SUM`];
+//! - [`Solver::surface_elevation`](crate::Solver::surface_elevation): DualSPHysics's GaugeSwl
+//!   search along a vertical line, threshold [`surface_kernel_sum`];
+//! - [`Simulation::sample_probes`](crate::Simulation::sample_probes): every probe of a case in the
+//!   column order of [`probe_columns`].
+
+mod columns;
+mod elevation;
+mod interpolate;
+mod sample;
+mod thresholds;
+
+#[cfg(test)]
+mod tests;
+
+pub use columns::{probe_columns, velocity_suffixes};
+pub use thresholds::{surface_kernel_sum, DRY_KERNEL_SUM, GAUGE_SPACING_DP};
