@@ -4,7 +4,7 @@
 //! step is static.
 
 use crate::body_force::{BodyForce, Gravity, NoBodyForce};
-use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, Setup, ViscosityKind};
+use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, ProbeSettings, Setup, ViscosityKind};
 use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
@@ -39,6 +39,10 @@ pub trait Simulation: Send {
     fn save_state(&self) -> Vec<u8>;
     /// Restores a checkpoint of the same case; the run then continues bitwise identically.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), CheckpointError>;
+    /// Samples the probes at the current state into `out` (cleared first), one value per column
+    /// of [`probe_columns`](crate::probe::probe_columns), `None` where a probe is dry
+    /// ([`Solver::sample_probes`]).
+    fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>);
 }
 
 impl<V, K, D, B, Vi, G> Simulation for Solver<V, K, D, B, Vi, G>
@@ -75,6 +79,9 @@ where
     }
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), CheckpointError> {
         Solver::restore_state(self, bytes)
+    }
+    fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>) {
+        Solver::sample_probes(self, probes, out)
     }
     fn describe(&self) -> String {
         format!(

@@ -43,6 +43,7 @@ mod forces;
 mod integrate;
 mod params;
 mod particles;
+pub mod probe;
 mod solver;
 mod viscosity;
 mod wall_motion;

@@ -1,13 +1,15 @@
-//! Output files: VTU per output time, the PVD series, the CSV of global quantities, and the wall
-//! normals that `sph check --normals` writes.
+//! Output files: VTU per output time, the PVD series, the CSV of global quantities, the CSV of
+//! the probes, and the wall normals that `sph check --normals` writes.
 
 mod atomic;
 mod normals_vtu;
+mod probes;
 mod pvd;
 mod vtu;
 
 pub use atomic::write_atomic;
 pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_normals_vtu};
+pub use probes::ProbeWriter;
 pub use pvd::render_pvd;
 pub use vtu::render_vtu;
 

@@ -6,6 +6,7 @@ mod geometry;
 mod locate;
 mod motion;
 pub mod normals;
+mod probes;
 mod schema;
 
 pub use cylinder::{ring, CylinderShape};
@@ -588,6 +589,9 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         }
         None => default_domain(&parts, dim, h),
     };
+    if let Some(p) = &case.probes {
+        probes::check_probes(&ck, p, dim, domain_min[dim - 1], domain_max[dim - 1])?;
+    }
     let n_total = parts.fluid_pos.len() + parts.wall_pos.len();
     if n_total >= u32::MAX as usize / 2 {
         return Err(ck.fail(
