@@ -155,6 +155,12 @@ impl<V: Vector> CellGrid<V> {
         }
     }
 
+    /// True when some axis is periodic.
+    #[inline]
+    pub fn any_periodic(&self) -> bool {
+        self.any_periodic
+    }
+
     /// The period `(lo, hi)` of axis `axis`, or `None` if it is not periodic.
     pub fn periodic(&self, axis: usize) -> Option<(V::Real, V::Real)> {
         self.periodic.get(axis).copied().flatten().map(|p| (p.lo, p.hi))

@@ -3,7 +3,7 @@
 //! The only `dyn` is [`Simulation`], called once per step from the outside; everything inside a
 //! step is static.
 
-use crate::body_force::{BodyForce, Gravity, NoBodyForce};
+use crate::body_force::{BodyForce, Gravity};
 use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, ProbeSettings, Setup, ViscosityKind};
 use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
@@ -17,7 +17,7 @@ use crate::viscosity::{Artificial, Inviscid, Laminar, Viscosity};
 use glam::{DVec2, DVec3};
 use sph_boundary::{Dbc, Mdbc, MdbcVelocity, NoWalls, WallModel, Walls};
 use sph_ddt::{Antuono, DensityDiffusion, Ferrari, Fourtakas, Green, Molteni, NoDiffusion};
-use sph_kernels::{CubicSpline, Kernel, Vector, WendlandC2, WendlandC4};
+use sph_kernels::{CubicSpline, Kernel, Real, Vector, WendlandC2, WendlandC4};
 
 /// A running simulation, whatever its combination of terms.
 pub trait Simulation: Send {
@@ -96,7 +96,11 @@ where
             },
             self.wall_model.name(),
             Vi::NAME,
-            if G::ACTIVE { "on" } else { "off" }
+            if G::ACTIVE && self.body.acceleration().length_squared() > V::Real::ZERO {
+                "on"
+            } else {
+                "off"
+            }
         )
     }
 }
@@ -184,6 +188,9 @@ fn with_viscosity<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>, B: W
     }
 }
 
+/// Gravity is always compiled in as one vector addition per particle (a zero vector for a case
+/// without gravity): a type of its own would double the number of solvers compiled (and the
+/// build time) to save one addition per particle per evaluation.
 fn with_gravity<V, K, D, B, Vi>(
     s: &Setup,
     ddt: D,
@@ -197,11 +204,7 @@ where
     B: WallModel<V>,
     Vi: Viscosity<V>,
 {
-    if s.gravity.iter().all(|&g| g == 0.0) {
-        finish::<V, K, D, B, Vi, _>(s, ddt, walls, visc, NoBodyForce)
-    } else {
-        finish::<V, K, D, B, Vi, _>(s, ddt, walls, visc, Gravity(V::from_f64_slice(&s.gravity)))
-    }
+    finish::<V, K, D, B, Vi, _>(s, ddt, walls, visc, Gravity(V::from_f64_slice(&s.gravity)))
 }
 
 fn finish<V, K, D, B, Vi, G>(
@@ -230,6 +233,10 @@ where
     )?;
     solver.set_wall_motion(s.wall_groups.iter().map(|g| g.motion.clone()).collect())?;
     solver.set_damping(s.case.damping.clone());
+    if !s.case.periodic.is_empty() {
+        let axes: Vec<(usize, f64, f64)> = s.case.periodic.iter().map(|p| (p.axis, p.min, p.max)).collect();
+        solver.set_periodic(&axes)?;
+    }
     Ok(Box::new(solver))
 }
 
@@ -250,6 +257,7 @@ pub fn params_of<V: Vector<Real = f64>>(s: &Setup) -> Params<V> {
         domain_max: V::from_f64_slice(&s.domain_max),
         integrator: s.case.integrator,
         verlet_euler_every: 40,
+        background_pressure: s.case.background_pressure,
     }
 }
 

@@ -3,14 +3,23 @@
 use sph_kernels::Real;
 
 /// Tait's equation of state with `gamma = 7` (`sph-formulas.md` section 2):
-/// `p = B ((rho/rho0)^gamma - 1)`, `B = rho0 c0^2 / gamma`, and the sound speed
+/// `p = B ((rho/rho0)^gamma - 1) + p_b`, `B = rho0 c0^2 / gamma`, and the sound speed
 /// `c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3`.
+///
+/// `p_b` is a background pressure, 0 unless set ([`Tait::with_background`]). It leaves every
+/// pressure gradient unchanged, but in the momentum equation's symmetric form
+/// `(p_a + p_b) / (rho_a rho_b)` it adds a repulsion between particles that keeps the pressure
+/// positive and so suppresses the tensile instability (particles clumping where the pressure is
+/// negative), the usual remedy for flows without a free surface (Morris, Fox & Zhu 1997; Adami,
+/// Hu & Adams 2013 use it for the Taylor-Green vortex). A free surface must have `p = 0`, so a
+/// free-surface case keeps `p_b = 0`.
 #[derive(Clone, Copy, Debug)]
 pub struct Tait<R> {
     rho0: R,
     inv_rho0: R,
     b: R,
     c0: R,
+    background: R,
 }
 
 /// The exponent `gamma` of the Tait equation (water).
@@ -24,7 +33,19 @@ impl<R: Real> Tait<R> {
             inv_rho0: R::ONE / rho0,
             b: rho0 * c0 * c0 / R::from_f64(GAMMA),
             c0,
+            background: R::ZERO,
         }
+    }
+
+    /// The same equation with the background pressure `p_b` added to every pressure.
+    pub fn with_background(mut self, p_b: R) -> Self {
+        self.background = p_b;
+        self
+    }
+
+    /// The background pressure `p_b`.
+    pub fn background(&self) -> R {
+        self.background
     }
 
     /// `B = rho0 c0^2 / gamma`.
@@ -48,7 +69,7 @@ impl<R: Real> Tait<R> {
         let x = rho * self.inv_rho0;
         let x2 = x * x;
         let x3 = x2 * x;
-        self.b * (x3 * x3 * x - R::ONE)
+        self.b * (x3 * x3 * x - R::ONE) + self.background
     }
 
     /// `c(rho) = c0 (rho/rho0)^3`.
@@ -58,15 +79,16 @@ impl<R: Real> Tait<R> {
         self.c0 * x * x * x
     }
 
-    /// The inverse, `rho(p) = rho0 (1 + p/B)^(1/gamma)`.
+    /// The inverse, `rho(p) = rho0 (1 + (p - p_b)/B)^(1/gamma)`.
     pub fn density(&self, p: R) -> R {
-        self.rho0 * (R::ONE + p / self.b).powf(R::from_f64(1.0 / GAMMA))
+        self.rho0 * (R::ONE + (p - self.background) / self.b).powf(R::from_f64(1.0 / GAMMA))
     }
 
     /// Hydrostatic density at depth `depth` under gravity `g`:
-    /// `rho = rho0 (1 + rho0 g depth / B)^(1/gamma)`.
+    /// `rho = rho0 (1 + rho0 g depth / B)^(1/gamma)` (the gauge pressure `rho0 g depth` above
+    /// the background).
     pub fn hydrostatic_density(&self, g: R, depth: R) -> R {
-        self.density(self.rho0 * g * depth)
+        self.density(self.rho0 * g * depth + self.background)
     }
 }
 
@@ -84,6 +106,12 @@ mod tests {
         assert_eq!(eos.pressure(1000.0), 0.0);
         // c(rho0) = c0
         assert_eq!(eos.sound_speed(1000.0), 40.0);
+        // a background pressure shifts p and its inverse, nothing else
+        let bg = eos.with_background(5000.0);
+        assert_eq!(bg.pressure(1000.0), 5000.0);
+        assert_eq!(bg.pressure(1013.7) - 5000.0, eos.pressure(1013.7));
+        assert!((bg.density(bg.pressure(1013.7)) - 1013.7).abs() < 1e-9 * 1013.7);
+        assert_eq!(bg.sound_speed(1013.7), eos.sound_speed(1013.7));
     }
 
     #[test]

@@ -43,6 +43,7 @@ mod forces;
 mod integrate;
 mod params;
 mod particles;
+mod periodic;
 pub mod probe;
 mod solver;
 mod viscosity;

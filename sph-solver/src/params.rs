@@ -45,4 +45,7 @@ pub struct Params<V: Vector> {
     pub integrator: Integrator,
     /// Verlet: an Euler step every this many steps (40 in DualSPHysics).
     pub verlet_euler_every: u32,
+    /// Background pressure `p_b` added by the equation of state (Pa, 0 for free-surface flows;
+    /// see [`crate::Tait`]).
+    pub background_pressure: V::Real,
 }

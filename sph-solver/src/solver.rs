@@ -7,6 +7,7 @@ use crate::error::SolverError;
 use crate::params::Params;
 use crate::particles::{FluidParticles, WallParticles};
 use crate::viscosity::Viscosity;
+use rayon::prelude::*;
 use sph_boundary::motion::{RigidPose, WallMotion};
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
@@ -105,7 +106,7 @@ where
         let cell = kernel.support();
         let n = fluid.len();
         let mut s = Self {
-            eos: Tait::new(params.rho0, params.c0),
+            eos: Tait::new(params.rho0, params.c0).with_background(params.background_pressure),
             kernel,
             ddt,
             wall_model,
@@ -180,6 +181,10 @@ where
         if !B::PRESENT || self.walls.is_empty() {
             return Ok(());
         }
+        if self.wall_grid.any_periodic() {
+            let grid = &self.wall_grid;
+            self.walls.pos.iter_mut().for_each(|x| *x = grid.wrap(*x));
+        }
         let order = self
             .wall_grid
             .sort(&self.walls.pos, None)
@@ -212,6 +217,14 @@ where
     pub(crate) fn sort_fluid(&mut self) -> Result<(), SolverError> {
         let (lo, hi) = (self.params.domain_min, self.params.domain_max);
         let f = &mut self.fluid;
+        if self.fluid_grid.any_periodic() {
+            // a particle that crossed a period's end re-enters at the other
+            let grid = &self.fluid_grid;
+            f.pos[..f.n_active]
+                .par_iter_mut()
+                .with_min_len(4096)
+                .for_each(|x| *x = grid.wrap(*x));
+        }
         for i in 0..f.n_active {
             let x = f.pos[i];
             let mut outside = false;

@@ -8,6 +8,10 @@ mod motion;
 pub mod normals;
 mod probes;
 mod schema;
+pub mod taylor_green;
+
+#[cfg(test)]
+mod periodic_tests;
 
 pub use cylinder::{ring, CylinderShape};
 pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, BuiltParticles};
@@ -193,7 +197,7 @@ fn pad(v: &[f64]) -> [f64; 3] {
 }
 
 /// Validates a parsed case and builds its particles.
-pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
+pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
     let ck = Checker { src, file };
     let dim = case.dimension as usize;
     if dim != 2 && dim != 3 {
@@ -276,6 +280,12 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
             }
         }
     }
+    if !(case.background_pressure.is_finite() && case.background_pressure >= 0.0) {
+        return Err(ck.fail(
+            "background_pressure",
+            format!("must be a finite number >= 0 (got {})", case.background_pressure),
+        ));
+    }
     let lim = case.limits;
     if !(lim.rho_min >= 0.5 * case.rho0
         && lim.rho_min < case.rho0
@@ -323,6 +333,23 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         ck.boxed(&f, &fb.min, &fb.max, dim)?;
         if let Some(v) = &fb.velocity {
             ck.vector(&format!("{f}.velocity"), v, dim)?;
+        }
+        if let Some(u0) = fb.taylor_green {
+            let field = format!("{f}.taylor_green");
+            ck.positive(&field, u0)?;
+            if fb.velocity.is_some() || fb.hydrostatic {
+                return Err(ck.fail(
+                    &field,
+                    "a Taylor-Green vortex sets the velocity and the density: remove `velocity` and `hydrostatic`".into(),
+                ));
+            }
+            let (lx, ly) = (fb.max[0] - fb.min[0], fb.max[1] - fb.min[1]);
+            if (lx - ly).abs() > 1e-9 * lx {
+                return Err(ck.fail(
+                    &field,
+                    format!("the vortex needs a box square in x-y (got {lx} x {ly} m)"),
+                ));
+            }
         }
     }
     for (i, tk) in geo.tanks.iter().enumerate() {
@@ -442,10 +469,26 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         let vel = fb.velocity.as_deref().map(pad).unwrap_or([0.0; 3]);
         let top = fb.max[dim - 1];
         for p in &parts.fluid_pos[start..] {
-            let rho = if fb.hydrostatic && g_down > 0.0 {
-                hydrostatic_density(case.rho0, c0, g_down, top - p[dim - 1])
+            let (rho, vel) = if let Some(u0) = fb.taylor_green {
+                let side = fb.max[0] - fb.min[0];
+                let (x, y) = (p[0] - fb.min[0], p[1] - fb.min[1]);
+                let [u, v] = taylor_green::velocity(u0, side, x, y);
+                let press = taylor_green::pressure(case.rho0, u0, side, x, y);
+                if press <= -b {
+                    return Err(ck.fail(
+                        &format!("geometry.fluid[{i}].taylor_green"),
+                        format!(
+                            "U = {u0} m/s is too fast for c0 = {c0} m/s: the vortex's pressure {press:.1} Pa is below -B = {:.1} Pa, no density gives it",
+                            -b
+                        ),
+                    ));
+                }
+                let rho = case.rho0 * (1.0 + press / b).powf(1.0 / crate::eos::GAMMA);
+                (rho, [u, v, 0.0])
+            } else if fb.hydrostatic && g_down > 0.0 {
+                (hydrostatic_density(case.rho0, c0, g_down, top - p[dim - 1]), vel)
             } else {
-                case.rho0
+                (case.rho0, vel)
             };
             parts.fluid_rho.push(rho);
             parts.fluid_vel.push(vel);
@@ -530,8 +573,16 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
     for wb in &geo.walls {
         let start = parts.wall_pos.len();
         fill_box(&wb.min, &wb.max, dp, dim, &mut parts.wall_pos);
+        // a box spanning a whole period continues across its ends: no faces there
+        let (mut lo, mut hi) = (wb.min.clone(), wb.max.clone());
+        for p in &case.periodic {
+            if p.axis < dim && wb.min[p.axis] <= p.min + tol && wb.max[p.axis] >= p.max - tol {
+                lo[p.axis] = f64::NEG_INFINITY;
+                hi[p.axis] = f64::INFINITY;
+            }
+        }
         for x in &parts.wall_pos[start..] {
-            candidates.push(normals::box_candidates(x, &wb.min, &wb.max, dim, dp));
+            candidates.push(normals::box_candidates(x, &lo, &hi, dim, dp));
         }
         parts.wall_group.resize(parts.wall_pos.len(), group);
         group += 1;
@@ -589,8 +640,15 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         }
         None => default_domain(&parts, dim, h),
     };
-    if let Some(p) = &case.probes {
-        probes::check_probes(&ck, p, dim, domain_min[dim - 1], domain_max[dim - 1])?;
+    let (mut domain_min, mut domain_max) = (domain_min, domain_max);
+    check_periodic(&ck, &case.periodic, &parts, dim, dp, h)?;
+    for p in &case.periodic {
+        domain_min[p.axis] = p.min;
+        domain_max[p.axis] = p.max;
+    }
+    if let Some(p) = &mut case.probes {
+        let names: Vec<String> = wall_groups.iter().map(|g| g.name.clone()).collect();
+        probes::check_probes(&ck, p, &names, dim, domain_min[dim - 1], domain_max[dim - 1])?;
     }
     let n_total = parts.fluid_pos.len() + parts.wall_pos.len();
     if n_total >= u32::MAX as usize / 2 {
@@ -612,6 +670,75 @@ pub fn prepare(case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
         particles: parts,
         wall_groups,
     })
+}
+
+/// The periodic axes: each axis once and below the dimension, a period of a whole number of
+/// `dp` and at least three kernel supports `2h` long (the neighbour grid's condition: the cells
+/// `-1, 0, +1` must be distinct), with every particle inside `[min, max)`.
+fn check_periodic(
+    ck: &Checker<'_>,
+    periodic: &[PeriodicSpec],
+    parts: &BuiltParticles,
+    dim: usize,
+    dp: f64,
+    h: f64,
+) -> Result<(), CaseError> {
+    for (i, p) in periodic.iter().enumerate() {
+        let f = format!("periodic[{i}]");
+        if p.axis >= dim {
+            return Err(ck.fail(
+                &format!("{f}.axis"),
+                format!("must be below the dimension {dim} (got {})", p.axis),
+            ));
+        }
+        if let Some(j) = periodic[..i].iter().position(|q| q.axis == p.axis) {
+            return Err(ck.fail(
+                &format!("{f}.axis"),
+                format!("axis {} is already periodic (periodic[{j}])", p.axis),
+            ));
+        }
+        if !(p.min.is_finite() && p.max.is_finite() && p.max > p.min) {
+            return Err(ck.fail(
+                &format!("{f}.max"),
+                format!("need finite min < max (got {} and {})", p.min, p.max),
+            ));
+        }
+        let len = p.max - p.min;
+        let cells = len / dp;
+        if (cells - cells.round()).abs() > 1e-6 * cells.max(1.0) {
+            return Err(ck.fail(
+                &format!("{f}.max"),
+                format!(
+                    "the period ({len} m) is not a whole number of dp = {dp} m ({cells:.4} dp): the lattice would not join up across it"
+                ),
+            ));
+        }
+        if len < 3.0 * 2.0 * h {
+            return Err(ck.fail(
+                &format!("{f}.max"),
+                format!(
+                    "the period ({len} m) is shorter than three kernel supports (3 x 2h = {} m): a particle would see a neighbour through two images",
+                    6.0 * h
+                ),
+            ));
+        }
+        let kinds = [("fluid", &parts.fluid_pos), ("wall", &parts.wall_pos)];
+        for (kind, list) in kinds {
+            if let Some(x) = list.iter().find(|x| !(x[p.axis] >= p.min && x[p.axis] < p.max)) {
+                return Err(ck.fail(
+                    &f,
+                    format!(
+                        "the {kind} particle at {:?} lies outside the period [{}, {}) along axis {}: boxes and walls must lie within it",
+                        &x[..dim],
+                        p.min,
+                        p.max,
+                        p.axis
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The particles' bounds, widened by `2h` plus 10 % of the extent on every side and by half the

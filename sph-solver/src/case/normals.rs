@@ -70,16 +70,22 @@ pub fn tank_candidates(x: &[f64; 3], lo: &[f64], hi: &[f64], dim: usize) -> Vec<
 }
 
 /// Candidate normals of a wall-box particle, best first: the nearest face (the mirror through
-/// the edge or corner where faces tie), then every face by increasing distance.
+/// the edge or corner where faces tie), then every face by increasing distance. An infinite
+/// `lo[d]` or `hi[d]` means the box has no face there (it spans a periodic axis).
 pub fn box_candidates(x: &[f64; 3], lo: &[f64], hi: &[f64], dim: usize, dp: f64) -> Vec<[f64; 3]> {
     let mut faces: Vec<(f64, [f64; 3])> = Vec::new();
     for d in 0..dim {
-        let mut down = [0.0; 3];
-        down[d] = -2.0 * (x[d] - lo[d]);
-        faces.push((x[d] - lo[d], down));
-        let mut up = [0.0; 3];
-        up[d] = 2.0 * (hi[d] - x[d]);
-        faces.push((hi[d] - x[d], up));
+        // an infinite extent (a box spanning a periodic axis) has no face along that axis
+        if lo[d].is_finite() {
+            let mut down = [0.0; 3];
+            down[d] = -2.0 * (x[d] - lo[d]);
+            faces.push((x[d] - lo[d], down));
+        }
+        if hi[d].is_finite() {
+            let mut up = [0.0; 3];
+            up[d] = 2.0 * (hi[d] - x[d]);
+            faces.push((hi[d] - x[d], up));
+        }
     }
     faces.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = vec![box_normal(x, lo, hi, dim, dp)];

@@ -8,7 +8,8 @@ use std::collections::HashMap;
 /// default range of a gauge).
 pub(super) fn check_probes(
     ck: &Checker<'_>,
-    probes: &ProbeSettings,
+    probes: &mut ProbeSettings,
+    groups: &[String],
     dim: usize,
     bottom: f64,
     top: f64,
@@ -34,16 +35,22 @@ pub(super) fn check_probes(
             }
         }
     };
-    for (i, p) in probes.pressure.iter().enumerate() {
+    for (i, p) in probes.pressure.iter_mut().enumerate() {
         let f = format!("probes.pressure[{i}]");
         check_name(ck, &format!("{f}.name"), &p.name)?;
         ck.vector(&format!("{f}.at"), &p.at, dim)?;
+        if let Some(g) = &p.group {
+            p.group_index = Some(group_index(ck, &format!("{f}.group"), g, groups)?);
+        }
         claim(&format!("{f}.name"), p.name.clone())?;
     }
-    for (i, p) in probes.velocity.iter().enumerate() {
+    for (i, p) in probes.velocity.iter_mut().enumerate() {
         let f = format!("probes.velocity[{i}]");
         check_name(ck, &format!("{f}.name"), &p.name)?;
         ck.vector(&format!("{f}.at"), &p.at, dim)?;
+        if let Some(g) = &p.group {
+            p.group_index = Some(group_index(ck, &format!("{f}.group"), g, groups)?);
+        }
         for s in velocity_suffixes(dim) {
             claim(&format!("{f}.name"), format!("{}{s}", p.name))?;
         }
@@ -83,7 +90,36 @@ pub(super) fn check_probes(
         }
         claim(&format!("{f}.name"), g.name.clone())?;
     }
+    for (i, p) in probes.force.iter_mut().enumerate() {
+        let f = format!("probes.force[{i}]");
+        check_name(ck, &format!("{f}.name"), &p.name)?;
+        p.group_index = group_index(ck, &format!("{f}.group"), &p.group, groups)?;
+        for s in velocity_suffixes(dim) {
+            claim(&format!("{f}.name"), format!("{}{s}", p.name))?;
+        }
+    }
     Ok(())
+}
+
+/// The index of the wall group named `name`, or an error listing the groups.
+fn group_index(ck: &Checker<'_>, field: &str, name: &str, groups: &[String]) -> Result<usize, CaseError> {
+    groups.iter().position(|g| g == name).ok_or_else(|| {
+        ck.fail(
+            field,
+            format!(
+                "no wall group is named {name:?}; the case has {}",
+                if groups.is_empty() {
+                    "no walls".to_string()
+                } else {
+                    groups
+                        .iter()
+                        .map(|g| format!("`{g}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            ),
+        )
+    })
 }
 
 /// A name is a CSV column header: non-empty, without separators, quotes or white space.

@@ -57,6 +57,14 @@ pub struct Case {
     /// Damping zones (passive wave absorption; default none).
     #[serde(default)]
     pub damping: Vec<crate::damping::DampingZone>,
+    /// Background pressure `p_b` (Pa, default 0) added to the equation of state: for flows
+    /// without a free surface, against the tensile instability (see [`crate::Tait`]).
+    #[serde(default)]
+    pub background_pressure: f64,
+    /// Periodic axes (default none): a particle leaving `[min, max)` along `axis` re-enters at
+    /// the other end, and particles near one end interact with those near the other.
+    #[serde(default)]
+    pub periodic: Vec<PeriodicSpec>,
     /// Pressure and velocity probes and free-surface gauges, sampled at their own interval
     /// (default: none; docs/probes.md).
     #[serde(default)]
@@ -292,6 +300,22 @@ pub struct FluidBox {
     /// Initial velocity (m/s, default zero).
     #[serde(default)]
     pub velocity: Option<Vec<f64>>,
+    /// Fills the box with a Taylor-Green vortex of peak velocity `U` (m/s) instead of a uniform
+    /// velocity (see [`crate::case::taylor_green`]); the box must be square in `x`-`y`.
+    #[serde(default)]
+    pub taylor_green: Option<f64>,
+}
+
+/// One periodic axis: the period `[min, max)` along `axis` (0 = x, 1 = y, 2 = z).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PeriodicSpec {
+    /// The axis (0 = x, 1 = y, 2 = z).
+    pub axis: usize,
+    /// Lower end of the period (m).
+    pub min: f64,
+    /// Upper end of the period (m); `max - min` must be a whole number of `dp`.
+    pub max: f64,
 }
 
 /// A tank: the box `[min, max]` is the fluid's space, the walls surround it with `layers`
@@ -494,6 +518,23 @@ pub struct ProbeSettings {
     /// Free-surface gauges: the water level along a vertical line.
     #[serde(default)]
     pub elevation: Vec<ElevationGauge>,
+    /// The force the fluid exerts on a wall group (every component).
+    #[serde(default)]
+    pub force: Vec<ForceProbe>,
+}
+
+/// The force of the fluid on one wall group (a tank, wall box or cylinder, by name).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ForceProbe {
+    /// Column name prefix in `probes.csv` (`NAME.x`, `NAME.y`[, `NAME.z`]).
+    pub name: String,
+    /// The wall group's name: a tank's, wall box's or cylinder's `name`, or `tanks[i]`,
+    /// `walls[i]`, `cylinders[i]` for an unnamed one.
+    pub group: String,
+    /// The group's index, resolved from `group` when the case is validated.
+    #[serde(skip)]
+    pub group_index: usize,
 }
 
 /// A probe at a fixed point.
@@ -502,8 +543,16 @@ pub struct ProbeSettings {
 pub struct PointProbe {
     /// Column name in `probes.csv` (unique among all probes).
     pub name: String,
-    /// The point (m), `dimension` components.
+    /// The point (m), `dimension` components; with `group`, the point where the group was built
+    /// (at rest), which then moves with it.
     pub at: Vec<f64>,
+    /// A wall group the probe is attached to (a sensor on a moving tank's wall): the point
+    /// follows the group's motion (default: fixed in space).
+    #[serde(default)]
+    pub group: Option<String>,
+    /// The attached group's index, resolved from `group` when the case is validated.
+    #[serde(skip)]
+    pub group_index: Option<usize>,
 }
 
 /// A free-surface gauge: a vertical line searched from `from` up to `to`.

@@ -16,7 +16,7 @@ pub fn velocity_suffixes(dim: usize) -> &'static [&'static str] {
 
 /// The column names, without `time`: every pressure probe (`NAME`), then every velocity probe
 /// (`NAME.x`, `NAME.y`[, `NAME.z`]), then every elevation gauge (`NAME`), each list in the case
-/// file's order.
+/// file's order, and last every wall-group force (`NAME.x`, `NAME.y`[, `NAME.z`]).
 pub fn probe_columns(probes: &ProbeSettings, dim: usize) -> Vec<String> {
     let mut cols = Vec::new();
     cols.extend(probes.pressure.iter().map(|p| p.name.clone()));
@@ -24,5 +24,8 @@ pub fn probe_columns(probes: &ProbeSettings, dim: usize) -> Vec<String> {
         cols.extend(velocity_suffixes(dim).iter().map(|s| format!("{}{s}", p.name)));
     }
     cols.extend(probes.elevation.iter().map(|g| g.name.clone()));
+    for p in &probes.force {
+        cols.extend(velocity_suffixes(dim).iter().map(|s| format!("{}{s}", p.name)));
+    }
     cols
 }

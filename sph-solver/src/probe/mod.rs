@@ -14,11 +14,14 @@
 //!   `None` (dry) where `Gamma < `[`DRY_KERNEL_SUM`];
 //! - [`Solver::surface_elevation`](crate::Solver::surface_elevation): DualSPHysics's GaugeSwl
 //!   search along a vertical line, threshold [`surface_kernel_sum`];
+//! - [`Solver::wall_group_force`](crate::Solver::wall_group_force): the force of the fluid on
+//!   a wall group, the reaction of the wall terms of the momentum equation;
 //! - [`Simulation::sample_probes`](crate::Simulation::sample_probes): every probe of a case in the
 //!   column order of [`probe_columns`].
 
 mod columns;
 mod elevation;
+mod force;
 mod interpolate;
 mod sample;
 mod thresholds;

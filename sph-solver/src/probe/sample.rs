@@ -1,7 +1,7 @@
 //! Every probe of a case at once, in the column order of [`probe_columns`](super::probe_columns).
 
 use crate::body_force::BodyForce;
-use crate::case::ProbeSettings;
+use crate::case::{PointProbe, ProbeSettings};
 use crate::solver::Solver;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
@@ -19,7 +19,7 @@ where
 {
     /// Samples every probe of `probes` at the current state into `out` (cleared first): the
     /// pressures (Pa), the velocities (m/s, `DIM` components each), then the surface elevations
-    /// (m), in the order of [`probe_columns`](crate::probe::probe_columns); `None` where a probe
+    /// (m), the wall-group forces (N, or N/m in 2D), in the order of [`probe_columns`](crate::probe::probe_columns); `None` where a probe
     /// is dry. A gauge without `from`/`to` searches the domain's vertical extent.
     ///
     /// Serial over the probes (a probe is one neighbour search, a gauge a few hundred: little
@@ -28,11 +28,11 @@ where
     pub fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>) {
         out.clear();
         for p in &probes.pressure {
-            let x = V::from_f64_slice(&p.at);
+            let x = self.probe_point(p);
             out.push(self.pressure_at(x).map(Real::to_f64));
         }
         for p in &probes.velocity {
-            let x = V::from_f64_slice(&p.at);
+            let x = self.probe_point(p);
             match self.velocity_at(x) {
                 Some(v) => out.extend((0..V::DIM).map(|d| Some(v.get(d).to_f64()))),
                 None => out.extend((0..V::DIM).map(|_| None)),
@@ -43,6 +43,23 @@ where
         for g in &probes.elevation {
             let (from, to) = (g.from.unwrap_or(bottom), g.to.unwrap_or(top));
             out.push(self.surface_elevation(&g.at, from, to));
+        }
+        for p in &probes.force {
+            let f = self.wall_group_force(p.group_index as u32);
+            out.extend((0..V::DIM).map(|d| Some(f.get(d).to_f64())));
+        }
+    }
+
+    /// Where a point probe is now: `at`, or, for a probe attached to a moving wall group, `at`
+    /// carried by the group's current pose (`x = p + R (at - p) + d`, as the group's walls).
+    pub fn probe_point(&self, probe: &PointProbe) -> V {
+        match probe.group_index {
+            Some(g) if self.walls_move && g < self.poses.len() => {
+                let mut at = [0.0; 3];
+                at[..V::DIM].copy_from_slice(&probe.at[..V::DIM]);
+                V::from_f64_slice(&self.poses[g].apply(at))
+            }
+            _ => V::from_f64_slice(&probe.at),
         }
     }
 }

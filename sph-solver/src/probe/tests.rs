@@ -199,7 +199,7 @@ fn invalid(dim: usize, extra: &str) -> (String, Option<usize>, String) {
 #[test]
 fn probe_errors_name_the_field_and_its_line() {
     // the probes start on line 6 of the case text; each case puts the culprit on line 7
-    let cases: [(usize, &str, &str, &str); 9] = [
+    let cases: [(usize, &str, &str, &str); 10] = [
         (
             2,
             "    probes: (\n        interval: -1.0),\n",
@@ -257,6 +257,13 @@ fn probe_errors_name_the_field_and_its_line() {
             "probes.elevation[0].to",
             "must lie above",
         ),
+        // the case has no walls: the message says so
+        (
+            2,
+            "    probes: (interval: 0.1,\n        force: [(name: \"F\", group: \"tank\")]),\n",
+            "probes.force[0].group",
+            "no wall group is named \"tank\"; the case has no walls",
+        ),
     ];
     for (dim, extra, want_field, want_reason) in cases {
         let (field, line, reason) = invalid(dim, extra);
@@ -270,4 +277,51 @@ fn probe_errors_name_the_field_and_its_line() {
         "    probes: (interval: 0.1, elevation: [(name: \"g\", at: [0.5], from: 50.0)]),\n",
     );
     assert_eq!(field, "probes.elevation[0].from", "{reason}");
+}
+
+/// A probe attached to a moving wall group is carried by the group's pose: a translated tank
+/// moves it by the displacement, a rolled one rotates it about the pivot; a fixed probe stays.
+#[test]
+fn attached_probes_follow_their_wall_group() {
+    use sph_boundary::{Dbc, Walls};
+    type Moving = Solver<DVec2, WendlandC2, NoDiffusion, Walls<f64>, Inviscid, NoBodyForce>;
+    let text = |motion: &str| {
+        format!(
+            "(\n    dimension: 2, dp: {DP},\n    sound_speed: CoefSound(coef: 20.0),\n    \
+             time: (end: 0.01, output_interval: 0.01),\n    \
+             geometry: (fluid: [(min: [0.0, 0.0], max: [1.0, 0.5], hydrostatic: true)],\n        \
+             tanks: [(name: \"tank\", min: [0.0, 0.0], max: [1.0, 1.0], motion: {motion})]),\n    \
+             probes: (interval: 0.1, pressure: [(name: \"on\", at: [0.2, 0.1], group: \"tank\"),\n        \
+             (name: \"off\", at: [0.2, 0.1])]),\n)"
+        )
+    };
+    let place = |motion: &str, t: f64| -> (DVec2, DVec2) {
+        let s = parse_case(&text(motion), "m.ron", "m").unwrap();
+        let mut solver: Moving = Solver::new(
+            params_of(&s),
+            NoDiffusion,
+            Walls::Dbc(Dbc { rho0: 1000.0 }),
+            Inviscid,
+            NoBodyForce,
+            fluid_of(&s),
+            walls_of(&s),
+        )
+        .unwrap();
+        solver
+            .set_wall_motion(s.wall_groups.iter().map(|g| g.motion.clone()).collect())
+            .unwrap();
+        solver.move_walls(t).unwrap();
+        let p = &s.case.probes.as_ref().unwrap().pressure;
+        assert_eq!((p[0].group_index, p[1].group_index), (Some(0), None));
+        (solver.probe_point(&p[0]), solver.probe_point(&p[1]))
+    };
+    // d = A (sin(2 pi t / T) - 0) = A at a quarter period
+    let (on, off) = place("Sinusoidal(amplitude: [0.1, 0.05], period: 1.0)", 0.25);
+    assert!((on - DVec2::new(0.3, 0.15)).length() < 1e-12, "{on}");
+    assert_eq!(off, DVec2::new(0.2, 0.1));
+    // 30 degrees counterclockwise about (0.5, 0): (-0.3, 0.1) -> (-0.3 cos - 0.1 sin, -0.3 sin + 0.1 cos)
+    let (on, _) = place("Roll(pivot: [0.5, 0.0], amplitude_deg: 30.0, period: 1.0)", 0.25);
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let want = DVec2::new(0.5 - 0.3 * c - 0.1 * s, -0.3 * s + 0.1 * c);
+    assert!((on - want).length() < 1e-12, "{on} against {want}");
 }
