@@ -1,6 +1,7 @@
 //! Output files: VTU per output time, the PVD series, the CSV of global quantities, the CSV of
 //! the probes, and the wall normals that `sph check --normals` writes.
 
+mod append;
 mod atomic;
 mod normals_vtu;
 mod probes;
@@ -87,6 +88,60 @@ impl OutputWriter {
             csv,
             csv_path,
         })
+    }
+
+    /// Reopens the outputs of an interrupted run at a checkpoint: `series` is every output
+    /// written up to it and `csv_bytes` the length of the CSV then. The CSV is cut back to that
+    /// length (rows written after the checkpoint are dropped, they will be written again), the
+    /// PVD is rewritten to list `series`, and VTU files numbered after `series` (written after the
+    /// checkpoint, before a crash) are removed; returns the writer and how many were removed.
+    pub fn reopen(
+        dir: &Path,
+        name: &str,
+        series: Vec<(f64, String)>,
+        csv_bytes: u64,
+    ) -> Result<(Self, usize), OutputError> {
+        let csv_path = dir.join(format!("{name}_globals.csv"));
+        let file = append::reopen_at(&csv_path, csv_bytes)?;
+        let w = Self {
+            dir: dir.to_path_buf(),
+            name: name.to_string(),
+            series,
+            csv: csv::Writer::from_writer(file),
+            csv_path,
+        };
+        let pvd = w.pvd_path();
+        write_atomic(&pvd, render_pvd(&w.series).as_bytes()).map_err(|source| OutputError::Io {
+            path: pvd.display().to_string(),
+            source,
+        })?;
+        let mut removed = 0;
+        loop {
+            let stale = w
+                .dir
+                .join(format!("{}_{:04}.vtu", w.name, w.series.len() + removed));
+            match std::fs::remove_file(&stale) {
+                Ok(()) => removed += 1,
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => break,
+                Err(source) => {
+                    return Err(OutputError::Io {
+                        path: stale.display().to_string(),
+                        source,
+                    })
+                }
+            }
+        }
+        Ok((w, removed))
+    }
+
+    /// Every output written, `(time, VTU file name)`, in order.
+    pub fn series(&self) -> &[(f64, String)] {
+        &self.series
+    }
+
+    /// The CSV's length in bytes (every row is flushed when written).
+    pub fn csv_bytes(&self) -> Result<u64, OutputError> {
+        append::length(self.csv.get_ref(), &self.csv_path)
     }
 
     /// Number of VTU files written.

@@ -35,6 +35,24 @@ impl ProbeWriter {
         Ok(w)
     }
 
+    /// Reopens `DIR/probes.csv` of an interrupted run to append to it: `rows` rows were written
+    /// up to the checkpoint and the file was `bytes` long then; it is cut back to that length.
+    pub fn reopen(dir: &Path, columns: usize, rows: usize, bytes: u64) -> Result<Self, OutputError> {
+        let path = dir.join(Self::FILE);
+        let file = super::append::reopen_at(&path, bytes)?;
+        Ok(Self {
+            csv: csv::Writer::from_writer(file),
+            path,
+            rows,
+            record: Vec::with_capacity(columns + 1),
+        })
+    }
+
+    /// The file's length in bytes (every row is flushed when written).
+    pub fn bytes(&self) -> Result<u64, OutputError> {
+        super::append::length(self.csv.get_ref(), &self.path)
+    }
+
     /// Path of the file.
     pub fn path(&self) -> &Path {
         &self.path
