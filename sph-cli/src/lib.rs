@@ -1,13 +1,16 @@
 //! # sph-cli
 //!
 //! The `sph` command's library: checking a case ([`check()`]), running it to its end time
-//! ([`run()`]) with a progress bar, and the output files: one VTU per output time, a `.pvd` series
-//! that ParaView opens, and a CSV of global quantities ([`output`]).
+//! ([`run()`]) with a progress bar, the output files: one VTU per output time, a `.pvd` series
+//! that ParaView opens, and a CSV of global quantities ([`output`]), and checkpoints with resume
+//! ([`checkpoint`], [`resume`], [`runner::resume`]).
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod checkpoint;
 pub mod output;
 pub mod plot;
+pub mod resume;
 pub mod runner;
 pub mod study;
 

@@ -31,23 +31,12 @@ enum Command {
         #[arg(long, value_name = "FILE.vtu")]
         normals: Option<PathBuf>,
     },
-    /// Run a case to its end time.
-    Run {
-        /// The case file (RON).
-        case: PathBuf,
-        /// Output folder (default: out/NAME).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Number of threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-        /// End time (s), instead of the case's (e.g. a case's long setting).
-        #[arg(long)]
-        end: Option<f64>,
-    },
+    /// Run a case to its end time, or continue a run from its checkpoint (--resume DIR).
+    ///
+    /// The run writes DIR/run.ron (the case and settings) at its start and DIR/checkpoint.bin
+    /// every --checkpoint-every seconds of simulated time and when stopped with Ctrl-C; then
+    /// `sph run --resume DIR` continues it, ending bitwise identical to an uninterrupted run.
+    Run(RunArgs),
     /// Hold still water with every density diffusion scheme and compare them: spurious speeds,
     /// pressure error against rho0 g (H - z), plots and a markdown report (docs/ddt.md).
     StillWater(StillWaterArgs),
@@ -76,77 +65,7 @@ fn main() -> ExitCode {
                 Err(e) => fail(&e.to_string()),
             }
         }
-        Command::Run {
-            case,
-            out,
-            threads,
-            quiet,
-            end,
-        } => {
-            if let Err(e) = set_threads(threads) {
-                return fail(&e);
-            }
-            let mut setup = match sph_solver::load_case(&case) {
-                Ok(s) => s,
-                Err(e) => return fail(&e.to_string()),
-            };
-            if let Some(end) = end {
-                if !(end > 0.0 && end.is_finite()) {
-                    return fail(&format!("--end {end}: must be a positive time in seconds"));
-                }
-                setup.case.time.end = end;
-            }
-            let out_dir = out.unwrap_or_else(|| PathBuf::from("out").join(&setup.case.name));
-            let stop = Arc::new(AtomicBool::new(false));
-            {
-                let stop = stop.clone();
-                let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
-            }
-            let opts = sph_cli::RunOptions {
-                out_dir: out_dir.clone(),
-                progress: !quiet && std::io::stderr().is_terminal(),
-                stop: Some(stop),
-            };
-            eprintln!(
-                "running {} ({} fluid, {} wall particles) to t = {} s into {}",
-                setup.case.name,
-                setup.particles.fluid_pos.len(),
-                setup.particles.wall_pos.len(),
-                setup.case.time.end,
-                out_dir.display()
-            );
-            match sph_cli::run(&setup, &opts) {
-                Ok(s) => {
-                    eprintln!(
-                        "{} at t = {:.4} s after {} steps in {:.1} s ({:.3e} particle-steps/s); {} outputs in {}",
-                        if s.interrupted { "interrupted" } else { "finished" },
-                        s.time,
-                        s.steps,
-                        s.wall_seconds,
-                        s.particle_steps_per_second,
-                        s.outputs,
-                        out_dir.display()
-                    );
-                    if s.probe_rows > 0 {
-                        eprintln!(
-                            "{} probe rows in {}",
-                            s.probe_rows,
-                            out_dir.join("probes.csv").display()
-                        );
-                    }
-                    if s.excluded_domain + s.excluded_density > 0 {
-                        eprintln!(
-                            "warning: {} fluid particles were excluded ({} left the domain, {} left the density limits); see the CSV",
-                            s.excluded_domain + s.excluded_density,
-                            s.excluded_domain,
-                            s.excluded_density
-                        );
-                    }
-                    ExitCode::SUCCESS
-                }
-                Err(e) => fail(&e.to_string()),
-            }
-        }
+        Command::Run(args) => run(args),
     }
 }
 
@@ -180,6 +99,195 @@ struct StillWaterArgs {
     /// Number of threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+}
+
+/// Arguments of `sph run`.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The case file (RON). With --resume: only when the case file has moved (its text must not
+    /// have changed).
+    #[arg(required_unless_present = "resume")]
+    case: Option<PathBuf>,
+    /// Output folder (default: out/NAME).
+    #[arg(long, conflicts_with = "resume")]
+    out: Option<PathBuf>,
+    /// Continue the run in this output folder from its checkpoint, appending to its outputs.
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+    /// Write DIR/checkpoint.bin after the first step reaching each multiple of this simulated
+    /// time (s), and at the end. Ctrl-C always writes one. With --resume: the run's own interval
+    /// unless given.
+    #[arg(long, value_name = "SECONDS")]
+    checkpoint_every: Option<f64>,
+    /// Number of threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// End time (s), instead of the case's (e.g. a case's long setting). With --resume: the run's
+    /// own end time unless given (a later one extends a finished run).
+    #[arg(long)]
+    end: Option<f64>,
+    /// For testing stop and resume: stop as on Ctrl-C after the first step reaching this
+    /// simulated time (s), writing a checkpoint.
+    #[arg(long, hide = true, value_name = "SECONDS")]
+    stop_at: Option<f64>,
+}
+
+fn positive(flag: &str, v: Option<f64>) -> Result<(), String> {
+    match v {
+        Some(x) if !(x > 0.0 && x.is_finite()) => {
+            Err(format!("{flag} {x}: must be a positive time in seconds"))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn run(args: RunArgs) -> ExitCode {
+    if let Err(e) = set_threads(args.threads)
+        .and_then(|_| positive("--end", args.end))
+        .and_then(|_| positive("--checkpoint-every", args.checkpoint_every))
+        .and_then(|_| positive("--stop-at", args.stop_at))
+    {
+        return fail(&e);
+    }
+    // a fresh run: load the case; a resume: read the folder back (nothing is changed there yet)
+    let (setup, manifest, checkpoint, out_dir) = if let Some(dir) = &args.resume {
+        let r = match sph_cli::resume::prepare(dir, args.case.as_deref()) {
+            Ok(r) => r,
+            Err(e) => return fail(&e.to_string()),
+        };
+        let mut setup = r.setup;
+        let mut manifest = r.manifest;
+        if let Some(end) = args.end {
+            setup.case.time.end = end;
+            manifest.end = end;
+        }
+        if args.checkpoint_every.is_some() {
+            manifest.checkpoint_every = args.checkpoint_every;
+        }
+        eprintln!(
+            "resuming {} from t = {:.6} s ({} outputs so far) with the case {}",
+            dir.display(),
+            r.checkpoint.run.time,
+            r.checkpoint.run.series.len(),
+            r.case_path.display()
+        );
+        (setup, manifest, Some(r.checkpoint), dir.clone())
+    } else {
+        // clap requires the case without --resume
+        let Some(case) = args.case.as_deref() else {
+            return fail("give a case file, or --resume DIR");
+        };
+        let text = match std::fs::read_to_string(case) {
+            Ok(t) => t,
+            Err(e) => return fail(&format!("{}: {e}", case.display())),
+        };
+        let stem = case
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let mut setup = match sph_solver::parse_case(&text, &case.display().to_string(), &stem) {
+            Ok(s) => s,
+            Err(e) => return fail(&e.to_string()),
+        };
+        if let Some(end) = args.end {
+            setup.case.time.end = end;
+        }
+        let manifest = sph_cli::checkpoint::Manifest::new(
+            case,
+            &text,
+            &setup.case.name,
+            setup.case.time.end,
+            args.checkpoint_every,
+        );
+        let out_dir = args
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("out").join(&setup.case.name));
+        if out_dir.join(sph_cli::checkpoint::CHECKPOINT_FILE).exists() {
+            eprintln!(
+                "note: {} holds the checkpoint of an earlier run, which this run replaces \
+                 (to continue that run instead: sph run --resume {})",
+                out_dir.display(),
+                out_dir.display()
+            );
+        }
+        (setup, manifest, None, out_dir)
+    };
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
+    }
+    let opts = sph_cli::RunOptions {
+        out_dir: out_dir.clone(),
+        progress: !args.quiet && std::io::stderr().is_terminal(),
+        stop: Some(stop),
+        manifest: Some(manifest),
+        stop_at: args.stop_at,
+    };
+    eprintln!(
+        "running {} ({} fluid, {} wall particles) to t = {} s into {}",
+        setup.case.name,
+        setup.particles.fluid_pos.len(),
+        setup.particles.wall_pos.len(),
+        setup.case.time.end,
+        out_dir.display()
+    );
+    let result = match checkpoint {
+        Some(c) => sph_cli::runner::resume(&setup, &opts, c),
+        None => sph_cli::run(&setup, &opts),
+    };
+    match result {
+        Ok(s) => {
+            report(&s, &out_dir);
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(&e.to_string()),
+    }
+}
+
+fn report(s: &sph_cli::RunSummary, out_dir: &std::path::Path) {
+    if s.stale_outputs_removed > 0 {
+        eprintln!(
+            "removed {} outputs written after the checkpoint (before the run stopped); they were written again",
+            s.stale_outputs_removed
+        );
+    }
+    eprintln!(
+        "{} at t = {:.4} s after {} steps in {:.1} s ({:.3e} particle-steps/s); {} outputs in {}",
+        if s.interrupted { "interrupted" } else { "finished" },
+        s.time,
+        s.steps,
+        s.wall_seconds,
+        s.particle_steps_per_second,
+        s.outputs,
+        out_dir.display()
+    );
+    if s.probe_rows > 0 {
+        eprintln!(
+            "{} probe rows in {}",
+            s.probe_rows,
+            out_dir.join("probes.csv").display()
+        );
+    }
+    if s.excluded_domain + s.excluded_density > 0 {
+        eprintln!(
+            "warning: {} fluid particles were excluded ({} left the domain, {} left the density limits); see the CSV",
+            s.excluded_domain + s.excluded_density,
+            s.excluded_domain,
+            s.excluded_density
+        );
+    }
+    if let (true, Some(c)) = (s.interrupted, &s.checkpoint) {
+        eprintln!(
+            "state saved in {}; continue with: sph run --resume {}",
+            c.display(),
+            out_dir.display()
+        );
+    }
 }
 
 fn set_threads(threads: Option<usize>) -> Result<(), String> {

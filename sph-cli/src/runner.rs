@@ -1,5 +1,9 @@
-//! Runs a case to its end time, writing output at every interval.
+//! Runs a case to its end time, writing output at every interval, checkpoints when asked, and
+//! continues a run from its checkpoint ([`resume`]).
 
+use crate::checkpoint::{
+    write_checkpoint, Checkpoint, Manifest, ProbeState, ResumeError, RunState, CHECKPOINT_FILE,
+};
 use crate::output::{OutputError, OutputWriter, ProbeWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use sph_solver::case::ProbeSettings;
@@ -19,18 +23,28 @@ pub struct RunOptions {
     pub progress: bool,
     /// Set from outside (Ctrl-C) to stop cleanly after the current step.
     pub stop: Option<Arc<AtomicBool>>,
+    /// Checkpointing. When set, the run writes this manifest to `OUT/run.ron` at its start and
+    /// `OUT/checkpoint.bin` after the first step reaching each multiple of
+    /// `manifest.checkpoint_every` (if set), at the end (if set), and when stopped; a stopped run
+    /// then writes no last output (the checkpoint holds the state, and the output series stays
+    /// that of an uninterrupted run). `None` (the library's default): no checkpoint files, and a
+    /// stopped run writes a last output instead. `sph run` always sets it.
+    pub manifest: Option<Manifest>,
+    /// Stop as on `stop` after the first step reaching this simulated time (s). For testing stop
+    /// and resume (`sph run --stop-at`, hidden).
+    pub stop_at: Option<f64>,
 }
 
 /// What a finished run did.
 #[derive(Clone, Debug)]
 pub struct RunSummary {
-    /// Steps taken.
+    /// Steps taken (by this process: a resumed run counts from its checkpoint).
     pub steps: u64,
     /// Simulated time reached (s).
     pub time: f64,
-    /// Output files written.
+    /// Output files in the series (a resumed run counts those written before too).
     pub outputs: usize,
-    /// Rows written to `probes.csv` (0 when the case has no probes).
+    /// Rows in `probes.csv` (0 when the case has no probes).
     pub probe_rows: usize,
     /// Wall-clock seconds.
     pub wall_seconds: f64,
@@ -42,6 +56,11 @@ pub struct RunSummary {
     pub excluded_domain: usize,
     /// Fluid particles excluded for leaving the density limits.
     pub excluded_density: usize,
+    /// The checkpoint file, when one was written (the last one holds the final state).
+    pub checkpoint: Option<PathBuf>,
+    /// VTU files written after the checkpoint by the interrupted run (before a crash) and removed
+    /// by the resume, which writes them again (0 for a fresh run).
+    pub stale_outputs_removed: usize,
 }
 
 /// A run that did not finish.
@@ -61,17 +80,50 @@ pub enum RunError {
     /// Output could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// The checkpoint does not fit the case.
+    #[error(transparent)]
+    Resume(#[from] ResumeError),
 }
 
 /// Runs `setup` from t = 0 to its end time.
 pub fn run(setup: &Setup, opts: &RunOptions) -> Result<RunSummary, RunError> {
-    let dir = opts.out_dir.display().to_string();
-    let mut sim = build_simulation(setup).map_err(|source| RunError::Solver {
+    let mut sim = build(setup, opts)?;
+    run_simulation(sim.as_mut(), setup, opts)
+}
+
+/// Continues a run from `checkpoint` (read from `opts.out_dir`, of the same case: see
+/// [`crate::resume::prepare`]) to the case's end time, appending to the outputs already there.
+///
+/// Nothing in the folder is changed before the solver state is restored; then the CSV files are
+/// cut back to their length at the checkpoint, the PVD rewritten to the outputs up to it and VTU
+/// files numbered after them removed (see [`OutputWriter::reopen`]).
+pub fn resume(setup: &Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Result<RunSummary, RunError> {
+    let mut sim = build(setup, opts)?;
+    sim.restore_state(&checkpoint.solver)
+        .map_err(|e| ResumeError::File {
+            path: opts.out_dir.join(CHECKPOINT_FILE).display().to_string(),
+            message: e.to_string(),
+        })?;
+    if sim.time().to_bits() != checkpoint.run.time.to_bits() {
+        return Err(ResumeError::File {
+            path: opts.out_dir.join(CHECKPOINT_FILE).display().to_string(),
+            message: format!(
+                "the run state is at t = {} s but the solver state at t = {} s",
+                checkpoint.run.time,
+                sim.time()
+            ),
+        }
+        .into());
+    }
+    rayon::scope(|_| run_loop(sim.as_mut(), setup, opts, Some(checkpoint.run)))
+}
+
+fn build(setup: &Setup, opts: &RunOptions) -> Result<Box<dyn Simulation>, RunError> {
+    build_simulation(setup).map_err(|source| RunError::Solver {
         source,
         outputs: 0,
-        dir: dir.clone(),
-    })?;
-    run_simulation(sim.as_mut(), setup, opts)
+        dir: opts.out_dir.display().to_string(),
+    })
 }
 
 /// Runs an already built simulation to the case's end time.
@@ -83,23 +135,77 @@ pub fn run_simulation(
     setup: &Setup,
     opts: &RunOptions,
 ) -> Result<RunSummary, RunError> {
-    rayon::scope(|_| run_loop(sim, setup, opts))
+    rayon::scope(|_| run_loop(sim, setup, opts, None))
 }
 
-fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Result<RunSummary, RunError> {
+/// The output schedule: the next output time and the time of the last one written.
+struct Schedule {
+    next_output: f64,
+    last_output_time: f64,
+}
+
+fn run_loop(
+    sim: &mut dyn Simulation,
+    setup: &Setup,
+    opts: &RunOptions,
+    from: Option<RunState>,
+) -> Result<RunSummary, RunError> {
     let t = setup.case.time;
-    let mut out = OutputWriter::create(&opts.out_dir, &setup.case.name)?;
-    let dir = opts.out_dir.display().to_string();
-    out.write(&sim.snapshot(), &sim.diagnostics())?;
-    let mut probes = ProbeOutput::start(setup, &opts.out_dir, &*sim)?;
+    let out_dir = &opts.out_dir;
+    let dir = out_dir.display().to_string();
+    let resumed = from.is_some();
+    let (mut out, mut probes, mut schedule, stale_outputs_removed) = match from {
+        None => {
+            let mut out = OutputWriter::create(out_dir, &setup.case.name)?;
+            out.write(&sim.snapshot(), &sim.diagnostics())?;
+            let probes = ProbeOutput::start(setup, out_dir, &*sim)?;
+            let schedule = Schedule {
+                next_output: t.output_interval,
+                last_output_time: sim.time(),
+            };
+            (out, probes, schedule, 0)
+        }
+        Some(state) => {
+            let probes = ProbeOutput::reopen(setup, out_dir, state.probes.as_ref())?;
+            let (out, removed) =
+                OutputWriter::reopen(out_dir, &setup.case.name, state.series, state.globals_bytes)?;
+            let schedule = Schedule {
+                next_output: state.next_output,
+                last_output_time: state.last_output_time,
+            };
+            (out, probes, schedule, removed)
+        }
+    };
+    let manifest = opts.manifest.as_ref();
+    if let Some(m) = manifest {
+        let io = |path: PathBuf| {
+            move |source| OutputError::Io {
+                path: path.display().to_string(),
+                source,
+            }
+        };
+        m.write(out_dir)
+            .map_err(io(out_dir.join(crate::checkpoint::MANIFEST_FILE)))?;
+        if !resumed {
+            // a checkpoint of an earlier run in this folder no longer matches its outputs
+            let old = out_dir.join(CHECKPOINT_FILE);
+            if let Err(e) = std::fs::remove_file(&old) {
+                if e.kind() != std::io::ErrorKind::NotFound {
+                    return Err(io(old)(e).into());
+                }
+            }
+        }
+    }
+    let every = manifest.and_then(|m| m.checkpoint_every);
+    // checkpoint times do not change the results, so they restart from the current time
+    let mut next_checkpoint = every.map(|e| e * ((sim.time() / e).floor() + 1.0));
+    let mut checkpoint = None;
     let bar = progress_bar(opts.progress, t.end);
     let start = Instant::now();
-    let mut next_output = t.output_interval;
     let mut steps = 0u64;
     let mut particle_steps = 0f64;
     let mut last_draw = Instant::now();
     let mut interrupted = false;
-    let mut last_output_time = sim.time();
     // a step shorter than this fraction of the interval counts as landing on the output time
     let eps = 1e-9 * t.output_interval;
     while sim.time() < t.end - eps {
@@ -116,11 +222,11 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
         };
         steps += 1;
         particle_steps += sim.active_fluid() as f64;
-        if report.time >= next_output - eps {
+        if report.time >= schedule.next_output - eps {
             out.write(&sim.snapshot(), &sim.diagnostics())?;
-            last_output_time = report.time;
-            while next_output <= report.time + eps {
-                next_output += t.output_interval;
+            schedule.last_output_time = report.time;
+            while schedule.next_output <= report.time + eps {
+                schedule.next_output += t.output_interval;
             }
         }
         if let Some(p) = probes.as_mut() {
@@ -138,13 +244,32 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
                 steps as f64 / secs
             ));
         }
-        if opts.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst)) {
+        let stop = opts.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst))
+            || opts.stop_at.is_some_and(|at| report.time >= at - eps);
+        let due = match (next_checkpoint.as_mut(), every) {
+            (Some(next), Some(e)) if report.time >= *next - 1e-9 * e => {
+                while *next <= report.time + 1e-9 * e {
+                    *next += e;
+                }
+                true
+            }
+            _ => false,
+        };
+        if manifest.is_some() && (due || stop) {
+            checkpoint = Some(save(&*sim, manifest, out_dir, &out, probes.as_ref(), &schedule)?);
+        }
+        if stop {
             interrupted = true;
             break;
         }
     }
-    if sim.time() != last_output_time {
+    let final_output = sim.time() != schedule.last_output_time && !(interrupted && manifest.is_some());
+    if final_output {
         out.write(&sim.snapshot(), &sim.diagnostics())?;
+        schedule.last_output_time = sim.time();
+    }
+    if !interrupted && every.is_some() {
+        checkpoint = Some(save(&*sim, manifest, out_dir, &out, probes.as_ref(), &schedule)?);
     }
     bar.finish_and_clear();
     let secs = start.elapsed().as_secs_f64();
@@ -159,6 +284,40 @@ fn run_loop(sim: &mut dyn Simulation, setup: &Setup, opts: &RunOptions) -> Resul
         wall_seconds: secs,
         particle_steps_per_second: particle_steps / secs.max(1e-9),
         interrupted,
+        checkpoint,
+        stale_outputs_removed,
+    })
+}
+
+/// Writes `checkpoint.bin` with the solver's state and the loop's.
+fn save(
+    sim: &dyn Simulation,
+    manifest: Option<&Manifest>,
+    dir: &Path,
+    out: &OutputWriter,
+    probes: Option<&ProbeOutput>,
+    schedule: &Schedule,
+) -> Result<PathBuf, OutputError> {
+    let probes = match probes {
+        Some(p) => Some(ProbeState {
+            next: p.next,
+            rows: p.writer.rows() as u64,
+            bytes: p.writer.bytes()?,
+        }),
+        None => None,
+    };
+    let state = RunState {
+        case_hash: manifest.map_or(0, Manifest::hash),
+        time: sim.time(),
+        next_output: schedule.next_output,
+        last_output_time: schedule.last_output_time,
+        series: out.series().to_vec(),
+        globals_bytes: out.csv_bytes()?,
+        probes,
+    };
+    write_checkpoint(dir, &state, &sim.save_state()).map_err(|source| OutputError::Io {
+        path: dir.join(CHECKPOINT_FILE).display().to_string(),
+        source,
     })
 }
 
@@ -185,6 +344,30 @@ impl<'a> ProbeOutput<'a> {
         };
         p.sample(sim)?;
         Ok(Some(p))
+    }
+
+    /// Reopens `probes.csv` at its state in a checkpoint; `None` without probes. Refuses a
+    /// checkpoint whose probe state does not fit the case.
+    fn reopen(setup: &'a Setup, dir: &Path, state: Option<&ProbeState>) -> Result<Option<Self>, OutputError> {
+        let settings = setup.case.probes.as_ref();
+        match (settings, state) {
+            (None, None) => Ok(None),
+            (Some(settings), Some(state)) => Ok(Some(Self {
+                settings,
+                writer: ProbeWriter::reopen(
+                    dir,
+                    probe_columns(settings, setup.dim).len(),
+                    state.rows as usize,
+                    state.bytes,
+                )?,
+                next: state.next,
+                values: Vec::new(),
+            })),
+            _ => Err(OutputError::Invalid(format!(
+                "{}: the checkpoint and the case disagree on whether there are probes",
+                dir.join(CHECKPOINT_FILE).display()
+            ))),
+        }
     }
 
     /// Writes a row after the first step that reaches each multiple of the interval (as the VTU
