@@ -4,7 +4,7 @@
 use crate::checkpoint::{
     write_checkpoint, Checkpoint, Manifest, ProbeState, ResumeError, RunState, CHECKPOINT_FILE,
 };
-use crate::output::{OutputError, OutputWriter, ProbeWriter};
+use crate::output::{check_length, OutputError, OutputWriter, ProbeWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use sph_solver::case::ProbeSettings;
 use sph_solver::probe::probe_columns;
@@ -114,6 +114,15 @@ pub fn resume(setup: &Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Resul
             ),
         }
         .into());
+    }
+    // both CSV files must still hold their rows of the checkpoint before either is cut back
+    let dir = &opts.out_dir;
+    check_length(
+        &dir.join(format!("{}_globals.csv", setup.case.name)),
+        checkpoint.run.globals_bytes,
+    )?;
+    if let Some(p) = &checkpoint.run.probes {
+        check_length(&dir.join(ProbeWriter::FILE), p.bytes)?;
     }
     rayon::scope(|_| run_loop(sim.as_mut(), setup, opts, Some(checkpoint.run)))
 }

@@ -201,7 +201,8 @@ fn assert_refused(b: &Path, before: &BTreeMap<String, Vec<u8>>, extra: &[&str], 
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(!err.contains("panicked"), "{err}");
     assert!(
-        err.starts_with("error: ") && err.contains(file) && err.contains(what),
+        err.lines()
+            .any(|l| l.starts_with("error: ") && l.contains(file) && l.contains(what)),
         "{err}"
     );
     assert!(&outputs(b) == before, "a refused resume changed the outputs");
@@ -249,8 +250,15 @@ fn a_damaged_or_missing_checkpoint_is_refused_naming_the_file() {
     flipped[good.len() / 3] ^= 1;
     std::fs::write(&ckpt, &flipped).unwrap();
     assert_refused(&b, &before, &[], name, "checksum");
+    std::fs::write(&ckpt, &good).unwrap();
+    // the globals CSV cut since the checkpoint: refused before probes.csv is touched either
+    let globals = b.join("tiny_globals.csv");
+    std::fs::write(&globals, b"time\n").unwrap();
+    let mut cut = before.clone();
+    cut.insert("tiny_globals.csv".into(), b"time\n".to_vec());
+    assert_refused(&b, &cut, &[], s(&globals), "cut or replaced");
     std::fs::remove_file(&ckpt).unwrap();
-    assert_refused(&b, &before, &[], name, "no checkpoint");
+    assert_refused(&b, &cut, &[], name, "no checkpoint");
     // a folder that is not a run's at all
     let empty = dir.join("empty");
     std::fs::create_dir_all(&empty).unwrap();

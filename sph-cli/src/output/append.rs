@@ -5,19 +5,15 @@ use super::OutputError;
 use std::io::{Seek, SeekFrom};
 use std::path::Path;
 
-/// Opens `path` for writing at its end after truncating it to `len` bytes. Refuses a file shorter
-/// than `len` (it was cut or replaced since the checkpoint) or missing.
-pub fn reopen_at(path: &Path, len: u64) -> Result<std::fs::File, OutputError> {
-    let io = |source| OutputError::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    let mut file = std::fs::OpenOptions::new()
-        .read(true)
-        .write(true)
-        .open(path)
-        .map_err(io)?;
-    let found = file.metadata().map_err(io)?.len();
+/// Checks, without changing it, that `path` exists and is at least `len` bytes long, as it was at
+/// the checkpoint; a shorter file was cut or replaced since.
+pub fn check_length(path: &Path, len: u64) -> Result<(), OutputError> {
+    let found = std::fs::metadata(path)
+        .map_err(|source| OutputError::Io {
+            path: path.display().to_string(),
+            source,
+        })?
+        .len();
     if found < len {
         return Err(OutputError::Invalid(format!(
             "{}: {found} bytes, but it had {len} at the checkpoint: the file was cut or replaced, \
@@ -25,6 +21,22 @@ pub fn reopen_at(path: &Path, len: u64) -> Result<std::fs::File, OutputError> {
             path.display()
         )));
     }
+    Ok(())
+}
+
+/// Opens `path` for writing at its end after truncating it to `len` bytes. Refuses a file shorter
+/// than `len` ([`check_length`]) or missing.
+pub fn reopen_at(path: &Path, len: u64) -> Result<std::fs::File, OutputError> {
+    let io = |source| OutputError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    check_length(path, len)?;
+    let mut file = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(path)
+        .map_err(io)?;
     file.set_len(len).map_err(io)?;
     file.seek(SeekFrom::End(0)).map_err(io)?;
     Ok(file)

@@ -8,6 +8,7 @@ mod probes;
 mod pvd;
 mod vtu;
 
+pub use append::check_length;
 pub use atomic::write_atomic;
 pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_normals_vtu};
 pub use probes::ProbeWriter;
