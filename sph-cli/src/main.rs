@@ -40,12 +40,67 @@ enum Command {
     /// Hold still water with every density diffusion scheme and compare them: spurious speeds,
     /// pressure error against rho0 g (H - z), plots and a markdown report (docs/ddt.md).
     StillWater(StillWaterArgs),
+    /// Draw columns of a CSV that `sph run` wrote (OUT/probes.csv, OUT/NAME_globals.csv)
+    /// against time, as a PNG line plot.
+    Plot(PlotArgs),
+}
+
+/// Arguments of `sph plot`.
+#[derive(clap::Args)]
+struct PlotArgs {
+    /// The CSV file (its first column is the time).
+    csv: PathBuf,
+    /// The columns to draw, comma-separated (default: all).
+    #[arg(long, value_delimiter = ',')]
+    columns: Vec<String>,
+    /// The PNG to write (default: the CSV's path with .png).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Title (default: the CSV's file name).
+    #[arg(long)]
+    title: Option<String>,
+    /// Label of the y axis (default: the column names).
+    #[arg(long)]
+    y_label: Option<String>,
+    /// Only rows at or after this time (s).
+    #[arg(long)]
+    from: Option<f64>,
+    /// Only rows at or before this time (s).
+    #[arg(long)]
+    to: Option<f64>,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1000)]
+    width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 500)]
+    height: u32,
+}
+
+fn plot(args: PlotArgs) -> ExitCode {
+    use sph_cli::output::series_csv::{plot_series_csv, SeriesPlotOptions};
+    let out = args.out.clone().unwrap_or_else(|| args.csv.with_extension("png"));
+    let opts = SeriesPlotOptions {
+        columns: args.columns,
+        title: args.title,
+        y_label: args.y_label,
+        from: args.from,
+        to: args.to,
+        size: (args.width, args.height),
+    };
+    match plot_series_csv(&args.csv, &out, &opts) {
+        Ok(counts) => {
+            println!("{}: {} series, {:?} points", out.display(), counts.len(), counts);
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(&e.to_string()),
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::StillWater(args) => still_water(args),
+        Command::Plot(args) => plot(args),
         Command::Check { case, normals } => {
             let setup = match sph_solver::load_case(&case) {
                 Ok(s) => s,

@@ -233,6 +233,7 @@ where
     )?;
     solver.set_wall_motion(s.wall_groups.iter().map(|g| g.motion.clone()).collect())?;
     solver.set_damping(s.case.damping.clone());
+    solver.set_shifting(s.case.shifting);
     if !s.case.periodic.is_empty() {
         let axes: Vec<(usize, f64, f64)> = s.case.periodic.iter().map(|p| (p.axis, p.min, p.max)).collect();
         solver.set_periodic(&axes)?;

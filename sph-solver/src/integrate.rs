@@ -41,6 +41,7 @@ where
         if !self.damping.is_empty() {
             self.apply_damping(dt.to_f64());
         }
+        self.apply_shifting(dt);
         self.time += dt.to_f64();
         self.step += 1;
         self.last_dt = dt.to_f64();

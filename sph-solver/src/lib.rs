@@ -45,6 +45,7 @@ mod params;
 mod particles;
 mod periodic;
 pub mod probe;
+pub mod shifting;
 mod solver;
 mod viscosity;
 mod wall_motion;

@@ -80,6 +80,10 @@ where
     pub(crate) walls_move: bool,
     /// Damping zones (empty: none).
     pub(crate) damping: Vec<crate::damping::DampingZone>,
+    /// Particle shifting (`None`: off).
+    pub(crate) shifting: Option<crate::shifting::Shifting>,
+    /// Shifting displacements (scratch, one per fluid particle when shifting is on).
+    pub(crate) shift: Vec<V>,
 }
 
 impl<V, K, D, B, Vi, G> Solver<V, K, D, B, Vi, G>
@@ -133,6 +137,8 @@ where
             poses: Vec::new(),
             walls_move: false,
             damping: Vec::new(),
+            shifting: None,
+            shift: Vec::new(),
             params,
         };
         let (lo, hi) = (s.params.domain_min, s.params.domain_max);

@@ -91,3 +91,38 @@ fn a_periodic_stream_stays_the_same_in_every_column() {
         );
     }
 }
+
+/// A shear wave `u = U sin(k y)`, `v = 0`, `k = 2 pi / L`, in the doubly periodic unit square of
+/// `cases/taylor_green2d.ron` (its viscosity `nu = 0.01`, uniform density `rho0`, no pressure
+/// gradient): an exact solution of the Navier-Stokes equations that decays as `e^{-nu k^2 t}`,
+/// so the kinetic energy as `e^{-2 nu k^2 t}` (0.7996 at 0.28 s). It crosses both periodic axes
+/// (the flow runs along `x`, its variation along `y`) and exercises the laminar viscosity alone.
+/// Measured: 0.5 % above the exact energy at 0.28 s; 1 % is allowed.
+#[test]
+fn a_periodic_shear_wave_decays_at_the_viscous_rate() {
+    let mut s = sph_tests::bundled("taylor_green2d.ron", &[]);
+    let k = std::f64::consts::TAU;
+    for i in 0..s.particles.fluid_pos.len() {
+        let y = s.particles.fluid_pos[i][1];
+        s.particles.fluid_vel[i] = [(k * y).sin(), 0.0, 0.0];
+        s.particles.fluid_rho[i] = 1000.0;
+    }
+    let mut sim = build_simulation(&s).unwrap();
+    let e0 = sim.diagnostics().kinetic_energy;
+    while sim.time() < 0.28 {
+        sim.step().unwrap_or_else(|e| panic!("{e}"));
+    }
+    let t = sim.time();
+    let ratio = sim.diagnostics().kinetic_energy / e0;
+    let exact = (-2.0 * 0.01 * k * k * t).exp();
+    let err = ratio / exact - 1.0;
+    println!(
+        "shear wave at t = {t:.4} s: E/E0 = {ratio:.5}, exact {exact:.5}, error {:+.2} %",
+        100.0 * err
+    );
+    assert!(
+        err.abs() < 0.01,
+        "shear wave energy {:+.2} % from the exact decay",
+        100.0 * err
+    );
+}

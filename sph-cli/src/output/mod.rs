@@ -6,6 +6,7 @@ mod atomic;
 mod normals_vtu;
 mod probes;
 mod pvd;
+pub mod series_csv;
 mod vtu;
 
 pub use append::check_length;

@@ -280,6 +280,23 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
             }
         }
     }
+    if let Some(sh) = &case.shifting {
+        if !(sh.coefficient.is_finite() && sh.coefficient >= 0.0) {
+            return Err(ck.fail(
+                "shifting",
+                format!(
+                    "coefficient must be a finite number >= 0 (got {})",
+                    sh.coefficient
+                ),
+            ));
+        }
+        if let Some(t) = sh.free_surface.filter(|t| !(t.is_finite() && *t >= 0.0)) {
+            return Err(ck.fail(
+                "shifting",
+                format!("free_surface must be a finite number >= 0 (got {t})"),
+            ));
+        }
+    }
     if !(case.background_pressure.is_finite() && case.background_pressure >= 0.0) {
         return Err(ck.fail(
             "background_pressure",

@@ -57,6 +57,9 @@ pub struct Case {
     /// Damping zones (passive wave absorption; default none).
     #[serde(default)]
     pub damping: Vec<crate::damping::DampingZone>,
+    /// Particle shifting (default off; see [`crate::shifting`]).
+    #[serde(default)]
+    pub shifting: Option<crate::shifting::Shifting>,
     /// Background pressure `p_b` (Pa, default 0) added to the equation of state: for flows
     /// without a free surface, against the tensile instability (see [`crate::Tait`]).
     #[serde(default)]
