@@ -8,10 +8,10 @@ use sph_solver::build_simulation;
 use sph_solver::case::taylor_green;
 use sph_tests::bundled;
 
-/// Fails, and is kept failing rather than loosened. The energy follows `e^{2bt}` to 0.01 % for
-/// the first 0.06 s, then a mode with the vortex's own symmetry grows by about a factor 2 every
-/// 0.02 s and the vortex breaks down: `E/E0 = 0.26` at `t = 0.25 s` (exact 0.67) and 0.0054 at
-/// one decay time (exact 0.135). The breakdown starts at the same time at dp = 0.01 m, comes
+/// Fails, and is kept failing rather than loosened: `E/E0 = 0.759` at 0.127 s (exact 0.819),
+/// 0.26 at 0.25 s (exact 0.67) and 0.0054 at one decay time (exact 0.135). The energy is on
+/// `e^{2bt}` up to about 0.06 s, then a mode with the vortex's own symmetry grows by about a
+/// factor 2 every 0.02 s and the vortex breaks down. The breakdown starts at the same time at dp = 0.01 m, comes
 /// sooner with a faster `c0` or a background pressure, and is only delayed by a larger `h/dp`,
 /// artificial viscosity or stronger shifting; integrator, kernel and diffusion scheme do not
 /// change it (docs/cases.md). A shear wave in the same periodic square decays at its analytical
