@@ -12,7 +12,10 @@
 //!   its ghost node (mirrored across the wall surface), with Shepard and `rho0` fallbacks, and
 //!   the velocity it shows the fluid follows [`MdbcVelocity`] (wall, no-slip, free-slip). It
 //!   plugs in through [`WallModel::prepare`], which receives the kernel, the wall arrays
-//!   ([`WallView`]) and a [`FluidSampler`] over the fluid.
+//!   ([`WallView`]) and a [`FluidSampler`] over the fluid. The later variant
+//!   ([`PressureClone`], DualSPHysics 5.4's mDBC2) clones the ghost node's pressure to the wall
+//!   with the hydrostatic difference, switches off wall particles with no fluid near, and may
+//!   push approaching fluid back ([`no_penetration_push`]).
 //!
 //! ## Example
 //! ```
@@ -27,6 +30,7 @@
 #![warn(missing_docs)]
 
 mod dbc;
+mod ghost;
 mod mdbc;
 mod model;
 pub mod motion;
@@ -34,7 +38,8 @@ mod small_system;
 mod walls;
 
 pub use dbc::{Dbc, NoWalls};
-pub use mdbc::{ghost_interpolation, Mdbc, MdbcVelocity};
+pub use ghost::{sample_ghost, GhostSample};
+pub use mdbc::{ghost_interpolation, no_penetration_push, Mdbc, MdbcVelocity, PressureClone};
 pub use model::{FluidSampler, WallModel, WallView};
 pub use small_system::solve as solve_small_system;
 pub use walls::Walls;

@@ -25,6 +25,13 @@ pub struct WallView<'a, V: Vector> {
     pub rho: &'a mut [V::Real],
     /// Velocities the fluid sees in its momentum and continuity equations.
     pub vel: &'a mut [V],
+    /// The wall's own (prescribed) acceleration at each wall particle (mDBC's pressure cloning).
+    pub wall_acc: &'a [V],
+    /// The gravity vector `g`.
+    pub gravity: V,
+    /// Each wall particle's weight in the fluid equations: its mass counts as `weight m`
+    /// (1; 0 for a particle the later mDBC variant switches off). Set by every `prepare`.
+    pub weight: &'a mut [V::Real],
 }
 
 /// A wall boundary condition: what the wall particles' density is and how it evolves.
@@ -64,6 +71,13 @@ pub trait WallModel<V: Vector>: Copy + Send + Sync + Debug + 'static {
         _walls: WallView<'_, V>,
         _fluid: &S,
     ) {
+    }
+
+    /// Whether the solver applies the no-penetration correction of the later mDBC variant
+    /// ([`crate::no_penetration_push`]) to the fluid next to the walls.
+    #[inline(always)]
+    fn no_penetration(&self) -> bool {
+        false
     }
 
     /// The density a wall particle keeps after an update (DBC clamps to at least `rho0`).

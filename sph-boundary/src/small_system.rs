@@ -53,9 +53,46 @@ pub fn solve<R: Real>(mut a: [[R; 4]; 4], mut b: [R; 4], n: usize) -> (R, Option
     }
 }
 
+/// The inverse of the leading `n x n` block (`n <= 4`), column by column with [`solve`]; `None`
+/// when the block is singular or the inverse is not finite.
+pub fn inverse<R: Real>(a: [[R; 4]; 4], n: usize) -> Option<[[R; 4]; 4]> {
+    let mut inv = [[R::ZERO; 4]; 4];
+    for col in 0..n {
+        let mut e = [R::ZERO; 4];
+        e[col] = R::ONE;
+        let x = solve(a, e, n).1?;
+        for (row, &v) in inv.iter_mut().zip(&x).take(n) {
+            row[col] = v;
+        }
+    }
+    Some(inv)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::solve;
+    use super::{inverse, solve};
+
+    #[test]
+    fn inverse_times_matrix_is_the_identity() {
+        let a = [
+            [2.0, 1.0, 0.0, 0.5],
+            [1.0, 3.0, 1.0, 0.0],
+            [0.0, 1.0, 4.0, 1.0],
+            [0.5, 0.0, 1.0, 5.0],
+        ];
+        for n in [3, 4] {
+            let inv = inverse(a, n).unwrap();
+            for (i, row) in a.iter().enumerate().take(n) {
+                let product = (0..n).map(|j| (0..n).map(|k| row[k] * inv[k][j]).sum::<f64>());
+                for (j, s) in product.enumerate() {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((s - want).abs() < 1e-14, "n = {n}: ({i}, {j}) = {s}");
+                }
+            }
+        }
+        let singular = [[1.0, 2.0, 0.0, 0.0], [2.0, 4.0, 0.0, 0.0], [0.0; 4], [0.0; 4]];
+        assert!(inverse(singular, 2).is_none());
+    }
 
     #[test]
     fn solves_a_3x3_and_reports_its_determinant() {

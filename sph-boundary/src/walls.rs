@@ -25,6 +25,7 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
     fn name(&self) -> &'static str {
         match self {
             Walls::Dbc(_) => "DBC",
+            Walls::Mdbc(m) if m.clone.is_some() => "mDBC (pressure clone)",
             Walls::Mdbc(_) => "mDBC",
         }
     }
@@ -43,6 +44,14 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
         match self {
             Walls::Dbc(d) => WallModel::<V>::prepare(d, kernel, walls, fluid),
             Walls::Mdbc(m) => WallModel::<V>::prepare(m, kernel, walls, fluid),
+        }
+    }
+
+    #[inline(always)]
+    fn no_penetration(&self) -> bool {
+        match self {
+            Walls::Dbc(_) => false,
+            Walls::Mdbc(m) => m.no_penetration,
         }
     }
 

@@ -2,7 +2,10 @@
 //! linear density field with a full stencil, and the specified fallbacks with a truncated one.
 
 use glam::{DVec2, DVec3};
-use sph_boundary::{ghost_interpolation, FluidSampler, Mdbc, MdbcVelocity, WallModel, WallView};
+use sph_boundary::{
+    ghost_interpolation, no_penetration_push, sample_ghost, FluidSampler, Mdbc, MdbcVelocity, PressureClone,
+    WallModel, WallView,
+};
 use sph_kernels::{KernelFn, Vector, WendlandC2};
 
 const RHO0: f64 = 1000.0;
@@ -153,6 +156,9 @@ fn no_fluid_gives_rest_density() {
             wall_vel: &wall_vel,
             rho: &mut rho,
             vel: &mut vel,
+            wall_acc: &[DVec2::ZERO; 3],
+            gravity: DVec2::new(0.0, -9.81),
+            weight: &mut [0.5; 3],
         },
         &cloud,
     );
@@ -192,10 +198,101 @@ fn velocity_modes_and_clamp() {
                 wall_vel: &wall_vel,
                 rho: &mut rho,
                 vel: &mut vel,
+                wall_acc: &[DVec2::ZERO],
+                gravity: DVec2::new(0.0, -9.81),
+                weight: &mut [1.0],
             },
             &cloud,
         );
         assert!((vel[0] - expected).length() < 1e-12, "{mode:?}: {}", vel[0]);
         assert_eq!(rho[0], RHO0, "{mode:?}: clamped to rho0");
     }
+}
+
+/// The later variant on a hydrostatic half space: fluid at `rho(z)` with
+/// `p(rho) = rho0 g (H - z)` (Tait inverted exactly), the wall particle `dp/2` below the surface
+/// `z = 0` and its ghost node `dp/2` above. Pressure cloning adds `rho0 g dp` to the ghost node's
+/// pressure, so `p_k = rho0 g (H + dp/2)`, up to the corrected interpolation's error on a field
+/// that is not linear: it is exact for linear fields, so the error is at most
+/// `1/2 max|rho''| (2h)^2` in density (every stencil point lies within `2h`), i.e.
+/// `1/2 rho0 (k^2 / gamma) (1 - 1/gamma) (2h)^2 c0^2 = 0.65 Pa` in pressure here
+/// (`k = rho0 g / B`); measured 6.2e-3 Pa. Without the cloned term the error would be
+/// `rho0 g dp = 98 Pa`.
+#[test]
+fn pressure_clone_gives_the_hydrostatic_wall_pressure() {
+    let dp = 0.01;
+    let (g, depth, gamma, c0) = (9.81, 0.3, 7.0, 20.0);
+    let b = RHO0 * c0 * c0 / gamma;
+    let rho_of_p = |p: f64| RHO0 * (1.0 + p / b).powf(1.0 / gamma);
+    let cloud = half_space::<DVec2>(20, dp, |x| rho_of_p(RHO0 * g * (depth - x.y)), |_| DVec2::ZERO);
+    let kernel = KernelFn::<WendlandC2, DVec2>::new(cloud.h);
+    let mut mdbc = Mdbc::new(RHO0, MdbcVelocity::NoSlip);
+    mdbc.clone = Some(PressureClone::new(b, gamma, dp));
+    let far = DVec2::new(10.0, -10.0);
+    let pos = [DVec2::new(0.0, -0.5 * dp), far];
+    let normal = [DVec2::new(0.0, dp), DVec2::new(0.0, dp)];
+    let (mut rho, mut vel, mut weight) = ([0.0; 2], [DVec2::ONE; 2], [0.5; 2]);
+    mdbc.prepare(
+        &kernel,
+        WallView {
+            pos: &pos,
+            normal: &normal,
+            wall_vel: &[DVec2::ZERO; 2],
+            rho: &mut rho,
+            vel: &mut vel,
+            wall_acc: &[DVec2::ZERO; 2],
+            gravity: DVec2::new(0.0, -g),
+            weight: &mut weight,
+        },
+        &cloud,
+    );
+    let p_k = b * ((rho[0] / RHO0).powf(gamma) - 1.0);
+    let want = RHO0 * g * (depth + 0.5 * dp);
+    let k = RHO0 * g / b;
+    let bound = 0.5 * RHO0 * (k * k / gamma) * (1.0 - 1.0 / gamma) * (2.0 * cloud.h).powi(2) * c0 * c0;
+    assert!(
+        (p_k - want).abs() <= bound,
+        "p_k = {p_k}, want {want} within {bound}"
+    );
+    assert_eq!(weight[0], 1.0);
+    // no fluid near the ghost node: switched off, rho0, the wall's velocity
+    assert_eq!((rho[1], vel[1], weight[1]), (RHO0, DVec2::ZERO, 0.0));
+    // the condition number of a full stencil is modest; a ghost node at the fluid's edge, with
+    // fluid on one side only, is worse conditioned than one inside
+    let inside = sample_ghost(&kernel, DVec2::new(0.0, 0.1), Some(dp), &cloud).unwrap();
+    let edge = sample_ghost(&kernel, DVec2::new(0.0, -0.012), Some(dp), &cloud).unwrap();
+    assert!(inside.condition < 50.0, "{}", inside.condition);
+    assert!(
+        edge.condition > inside.condition,
+        "{} vs {}",
+        edge.condition,
+        inside.condition
+    );
+}
+
+/// The push: only for a first-layer wall particle close to an approaching fluid particle, and by
+/// `(2.5 - 2 max(d_n/N, 0.25))` times the approach speed.
+#[test]
+fn no_penetration_push_rules() {
+    let dp = 0.01;
+    let n_k = DVec2::new(0.0, dp); // first layer: N = dp
+                                   // a fluid particle at (x, z) dp with velocity v, against the wall particle at the origin
+    let push = |x: f64, z: f64, v: DVec2, n_k: DVec2, v_wall: DVec2| {
+        no_penetration_push(dp, DVec2::new(x, z) * dp, v, DVec2::ZERO, n_k, v_wall)
+    };
+    let (down, rest) = (DVec2::new(0.0, -1.0), DVec2::ZERO);
+    // 0.5 dp above, moving down at 1 m/s: ratio 0.5, factor 1.5, push +1.5 m/s up
+    let p = push(0.0, 0.5, DVec2::new(0.2, -1.0), n_k, rest).unwrap();
+    assert!((p - DVec2::new(0.0, 1.5)).length() < 1e-12, "{p}");
+    // closer than N/4: the factor stops at 2.0
+    let p = push(0.0, 0.1, down, n_k, rest).unwrap();
+    assert!((p - DVec2::new(0.0, 2.0)).length() < 1e-12, "{p}");
+    // moving away, too far along the normal, too far away, or behind a second layer: no push
+    assert!(push(0.0, 0.5, -down, n_k, rest).is_none());
+    assert!(push(0.0, 0.8, down, n_k, rest).is_none());
+    assert!(push(1.2, 0.5, down, n_k, rest).is_none());
+    assert!(push(0.0, 0.5, down, 3.0 * n_k, rest).is_none());
+    // relative to a moving wall: a wall rising at 2 m/s meets a particle falling at 1 m/s
+    let p = push(0.0, 0.5, down, n_k, DVec2::new(0.0, 2.0)).unwrap();
+    assert!((p - DVec2::new(0.0, 4.5)).length() < 1e-12, "{p}");
 }

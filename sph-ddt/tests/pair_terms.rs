@@ -145,3 +145,21 @@ fn green_pair_term_by_hand() {
     let extremum = DensityDiffusion::<DVec2>::pair(&g, &p, &along(-1.0), &DVec2::ZERO);
     assert!((extremum - ferrari).abs() <= 1e-12 * ferrari.abs());
 }
+
+/// Without gravity `rho^H_ab = rho0 ((1 + 0)^(1/gamma) - 1)` is exactly zero, so Fourtakas is
+/// Molteni to the last bit; the solver relies on this to dispatch a gravity-free Fourtakas case to
+/// Molteni's loop (`sph-solver/src/dispatch.rs`).
+#[test]
+fn fourtakas_without_gravity_is_molteni_bitwise() {
+    let (h, c0) = (0.014, 40.0);
+    let b = RHO0 * c0 * c0 / GAMMA;
+    let m = Molteni::new(0.1, h, c0, NearWall::FluidPairs);
+    let f = Fourtakas::new(0.1, h, c0, RHO0, 0.0, b, GAMMA, NearWall::FluidPairs);
+    for (i, (x, z)) in [(0.007, 0.004), (-0.011, 0.002), (0.0, -0.019), (0.013, -0.013)]
+        .into_iter()
+        .enumerate()
+    {
+        let p = pair(DVec2::new(x, z), h, 1000.0 + i as f64, 1003.5 - i as f64);
+        assert_eq!(eval(&f, &p).to_bits(), eval(&m, &p).to_bits(), "pair {i}");
+    }
+}

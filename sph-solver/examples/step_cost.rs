@@ -8,7 +8,8 @@
 //!     target/release/examples/step_cost cases/dambreak2d_coarse.ron Fourtakas 25 [mdbc]
 //! ```
 //! Options after STEPS change the case before it is built: `mdbc` replaces its walls by mDBC
-//! (`velocity: Wall`); `no-walls` removes every tank, wall box and cylinder; `no-gravity` sets
+//! (`velocity: Wall`), `mdbc-noslip` by the later mDBC variant (`velocity: NoSlip`, pressure
+//! cloning and no-penetration); `no-walls` removes every tank, wall box and cylinder; `no-gravity` sets
 //! gravity to zero; `inviscid` turns viscosity off. With them the cost of each term a scene may
 //! not need is measured on the same fluid (docs/performance.md, "What a scene does not use").
 //! Instructions per step = (I(n2) - I(n1)) / (n2 - n1): the difference of two runs removes the
@@ -21,7 +22,9 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 4 {
-        eprintln!("usage: step_cost CASE SCHEME STEPS [mdbc] [no-walls] [no-gravity] [inviscid]");
+        eprintln!(
+            "usage: step_cost CASE SCHEME STEPS [mdbc | mdbc-noslip] [no-walls] [no-gravity] [inviscid]"
+        );
         return ExitCode::from(2);
     }
     let Some(scheme) = DdtScheme::ALL
@@ -54,6 +57,18 @@ fn main() -> ExitCode {
                     velocity: MdbcMode::Wall,
                     det_min: None,
                     submerged_min: None,
+                    variant: None,
+                    no_penetration: None,
+                }
+            }
+            "mdbc-noslip" => {
+                // the later variant with no-penetration, the slip modes' default
+                case.boundary = BoundaryKind::Mdbc {
+                    velocity: MdbcMode::NoSlip,
+                    det_min: None,
+                    submerged_min: None,
+                    variant: None,
+                    no_penetration: None,
                 }
             }
             "no-walls" => {
@@ -68,7 +83,7 @@ fn main() -> ExitCode {
             }
             "inviscid" => case.viscosity = ViscosityKind::None,
             other => {
-                eprintln!("unknown option {other:?}: mdbc, no-walls, no-gravity or inviscid");
+                eprintln!("unknown option {other:?}: mdbc, mdbc-noslip, no-walls, no-gravity or inviscid");
                 return ExitCode::from(2);
             }
         }

@@ -21,7 +21,7 @@ use sph_ddt::DensityDiffusion;
 use sph_kernels::{Kernel, Vector};
 
 const MAGIC: &[u8; 8] = b"SPHSTATE";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 
 /// Why a checkpoint cannot be restored.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -241,6 +241,7 @@ where
         w.vectors(&k.pos0);
         w.vectors(&k.normal0);
         w.u32s(&k.group);
+        w.vectors(&k.wall_acc);
     }
 
     /// Restores a state written by [`Solver::save_state`] of the same case. On an error the
@@ -306,6 +307,7 @@ where
         r.vectors(&mut k.pos0, "the number of wall particles")?;
         r.vectors(&mut k.normal0, "the number of wall particles")?;
         r.u32s(&mut k.group, "the number of wall particles")?;
+        r.vectors(&mut k.wall_acc, "the number of wall particles")?;
         if r.at != bytes.len() {
             return Err(CheckpointError::Corrupt("trailing bytes"));
         }

@@ -4,7 +4,9 @@
 //! step is static.
 
 use crate::body_force::{BodyForce, Gravity};
-use crate::case::{BoundaryKind, DdtScheme, KernelKind, MdbcMode, ProbeSettings, Setup, ViscosityKind};
+use crate::case::{
+    BoundaryKind, DdtScheme, KernelKind, MdbcMode, MdbcVariant, ProbeSettings, Setup, ViscosityKind,
+};
 use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
@@ -15,7 +17,7 @@ use crate::particles::{FluidParticles, WallParticles};
 use crate::solver::Solver;
 use crate::viscosity::{Artificial, Inviscid, Laminar, Viscosity};
 use glam::{DVec2, DVec3};
-use sph_boundary::{Dbc, Mdbc, MdbcVelocity, NoWalls, WallModel, Walls};
+use sph_boundary::{Dbc, Mdbc, MdbcVelocity, NoWalls, PressureClone, WallModel, Walls};
 use sph_ddt::{Antuono, DensityDiffusion, Ferrari, Fourtakas, Green, Molteni, NoDiffusion};
 use sph_kernels::{CubicSpline, Kernel, Real, Vector, WendlandC2, WendlandC4};
 
@@ -134,6 +136,12 @@ fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup) -> Result<Box<dyn Simul
         DdtScheme::Ferrari => with_walls::<V, K, _>(s, Ferrari::new(delta, policy)),
         DdtScheme::Antuono => with_walls::<V, K, _>(s, Antuono::new(delta, s.h, s.c0, policy)),
         DdtScheme::Green => with_walls::<V, K, _>(s, Green::new(delta, policy)),
+        // Without vertical gravity the hydrostatic correction `rho^H_ab` is exactly zero and
+        // Fourtakas is Molteni with the same near-wall policy: the scene does not pay for the
+        // series it would evaluate to zero (bitwise the same result, `fourtakas_without_gravity`).
+        DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
+            with_walls::<V, K, _>(s, Molteni::new(delta, s.h, s.c0, policy))
+        }
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
             s,
             Fourtakas::new(delta, s.h, s.c0, s.case.rho0, s.g_down(), s.b, GAMMA, policy),
@@ -154,6 +162,7 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
             velocity,
             det_min,
             submerged_min,
+            ..
         } => {
             let mode = match velocity {
                 MdbcMode::Wall => MdbcVelocity::Wall,
@@ -166,6 +175,12 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
             }
             if let Some(v) = submerged_min {
                 m.submerged_min = v;
+            }
+            if let Some((variant, no_penetration)) = s.case.boundary.mdbc_variant() {
+                if variant == MdbcVariant::PressureClone {
+                    m.clone = Some(PressureClone::new(s.b, GAMMA, s.case.dp));
+                }
+                m.no_penetration = no_penetration;
             }
             with_viscosity::<V, K, D, _>(s, ddt, Walls::Mdbc(m))
         }

@@ -76,6 +76,9 @@ where
                     wall_vel: &w.wall_vel,
                     rho: &mut w.rho,
                     vel: &mut w.vel,
+                    wall_acc: &w.wall_acc,
+                    gravity: self.body.acceleration(),
+                    weight: &mut w.weight,
                 },
                 &sampler,
             );
@@ -156,6 +159,8 @@ where
                     wgrid.for_each_neighbor(xa, &walls_ro.pos, |k, r_ab, r2| {
                         has_wall = true;
                         let (vk, rho_k, p_k) = (walls_ro.vel[k], walls_ro.rho[k], walls_ro.press[k]);
+                        // a wall particle the later mDBC variant switched off has no mass
+                        let m = m * walls_ro.weight[k];
                         let inv_rho_k = V::Real::ONE / rho_k;
                         let f_ab = kernel.grad_factor(r2.sqrt());
                         let grad = r_ab * f_ab;

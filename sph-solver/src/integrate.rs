@@ -88,7 +88,9 @@ where
     /// corrector with the derivatives at `n+1/2`: `v^{n+1} = v^n + dt a^{n+1/2}`,
     /// `r^{n+1} = r^n + dt/2 (v^n + v^{n+1})`, `rho^{n+1} = rho^n (2 - eps)/(2 + eps)`,
     /// `eps = -(D/rho)^{n+1/2} dt`. The step is the smaller of this evaluation's and the previous
-    /// corrector's (as DualSPHysics).
+    /// corrector's (as DualSPHysics). With the later mDBC variant's no-penetration correction,
+    /// the particles it pushes (at `n+1/2`) get `v^{n+1} = v^n + push`, `r^{n+1} = r^n + dt v^{n+1}`
+    /// instead (`crate::no_penetration`).
     fn step_symplectic(&mut self) -> Result<V::Real, SolverError> {
         let s = self.evaluate();
         let mut dt = self.time_step(&s);
@@ -105,7 +107,21 @@ where
         self.sort_fluid()?;
         let s2 = self.evaluate();
         self.dt_limit = Some(self.time_step(&s2));
+        let no_pen = B::PRESENT && self.wall_model.no_penetration();
+        if no_pen {
+            let dp = self.params.dp;
+            crate::no_penetration::pushes(
+                &mut self.no_pen_push,
+                &self.fluid,
+                &self.walls,
+                &self.wall_grid,
+                dp,
+            );
+        }
         update::symplectic_correct(&mut self.fluid, dt);
+        if no_pen {
+            crate::no_penetration::apply(&mut self.fluid, &self.no_pen_push, dt);
+        }
         if B::WALL_CONTINUITY && self.wall_model.integrates_continuity() {
             update::wall_correct(&mut self.walls, self.wall_model, dt);
         }

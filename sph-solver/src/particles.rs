@@ -1,6 +1,6 @@
 //! Particle state as structure-of-arrays.
 
-use sph_kernels::Vector;
+use sph_kernels::{Real, Vector};
 
 /// The fluid particles. After every sort, particles `0..n_active` are the active ones, ordered by
 /// cell; excluded particles follow and are never touched again.
@@ -90,6 +90,11 @@ pub struct WallParticles<V: Vector> {
     pub normal0: Vec<V>,
     /// The wall group of each particle (index into the case's wall groups).
     pub group: Vec<u32>,
+    /// The walls' own (prescribed) acceleration; zero for fixed walls (mDBC's pressure cloning).
+    pub wall_acc: Vec<V>,
+    /// Each particle's weight in the fluid equations (mass `weight m`): 1, or 0 where the later
+    /// mDBC variant switched it off. Set by the wall model before every force evaluation.
+    pub weight: Vec<V::Real>,
 }
 
 impl<V: Vector> WallParticles<V> {
@@ -107,6 +112,8 @@ impl<V: Vector> WallParticles<V> {
             pos0: pos.clone(),
             normal0: vec![V::ZERO; n],
             group: vec![0; n],
+            wall_acc: vec![V::ZERO; n],
+            weight: vec![V::Real::ONE; n],
             pos,
             rho,
         }

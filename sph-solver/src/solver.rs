@@ -75,6 +75,10 @@ where
     pub(crate) motions: Vec<Option<WallMotion>>,
     /// Each group's pose at the last move (scratch, reused).
     pub(crate) poses: Vec<RigidPose>,
+    /// The poses at `t -+ ACC_EPS` (moving walls' accelerations).
+    pub(crate) poses_around: (Vec<RigidPose>, Vec<RigidPose>),
+    /// The no-penetration pushes of the current step (later mDBC variant; empty otherwise).
+    pub(crate) no_pen_push: Vec<Option<V>>,
     /// True when some wall group moves.
     pub(crate) walls_move: bool,
     /// Damping zones (empty: none).
@@ -134,6 +138,8 @@ where
             n_excluded_domain: 0,
             motions: Vec::new(),
             poses: Vec::new(),
+            poses_around: (Vec::new(), Vec::new()),
+            no_pen_push: Vec::new(),
             walls_move: false,
             damping: Vec::new(),
             shifting: None,
@@ -214,6 +220,8 @@ where
         permute(order, &mut w.pos0, &mut sc.vec);
         permute(order, &mut w.normal0, &mut sc.vec);
         permute(order, &mut w.group, &mut sc.index);
+        permute(order, &mut w.wall_acc, &mut sc.vec);
+        permute(order, &mut w.weight, &mut sc.real);
         Ok(())
     }
 

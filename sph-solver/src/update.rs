@@ -185,30 +185,42 @@ pub(crate) fn displace<V: Vector>(pos: &mut [V], shift: &[V]) {
 
 /// Places every particle of a moving wall group by its pose: `x = pose(x0)`, velocity (the
 /// wall's and the one the fluid sees) from the pose, ghost vector rotated; fixed groups are left.
+/// The wall's acceleration is the central difference of the material point's velocity between
+/// the poses `around = (pose(t - eps), pose(t + eps))`, `(v(t + eps) - v(t - eps)) / (2 eps)`
+/// (truncation `O(eps^2)` times the velocity's third derivative, round-off `O(1e-16 |v| / eps)`:
+/// both below 1e-9 m/s^2 for `eps = 1e-5 s` and the bundled motions).
 pub(crate) fn place_walls<V: Vector>(
     w: &mut WallParticles<V>,
     poses: &[RigidPose],
+    around: (&[RigidPose], &[RigidPose]),
+    eps: f64,
     motions: &[Option<WallMotion>],
 ) {
     let (pos0, normal0, group) = (&w.pos0, &w.normal0, &w.group);
+    let (lo, hi) = around;
     w.pos
         .par_iter_mut()
         .zip(w.vel.par_iter_mut())
         .zip(w.wall_vel.par_iter_mut())
         .zip(w.normal.par_iter_mut())
+        .zip(w.wall_acc.par_iter_mut())
         .enumerate()
         .with_min_len(MIN_CHUNK)
-        .for_each(|(k, (((x, v), v_wall), n))| {
+        .for_each(|(k, ((((x, v), v_wall), n), acc))| {
             let g = group[k] as usize;
             if motions[g].is_none() {
                 return;
             }
             let pose = &poses[g];
-            let at = pose.apply(pos0[k].to_xyz());
+            let x0 = pos0[k].to_xyz();
+            let at = pose.apply(x0);
             let vel = V::from_f64_slice(&pose.velocity_at(at));
             *x = V::from_f64_slice(&at);
             *v = vel;
             *v_wall = vel;
             *n = V::from_f64_slice(&pose.rotate(normal0[k].to_xyz()));
+            let v_lo = lo[g].velocity_at(lo[g].apply(x0));
+            let v_hi = hi[g].velocity_at(hi[g].apply(x0));
+            *acc = V::from_f64_slice(&[0, 1, 2].map(|i| (v_hi[i] - v_lo[i]) / (2.0 * eps)));
         });
 }

@@ -9,6 +9,9 @@ use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
 use sph_kernels::{Kernel, Vector};
 
+/// The half-width of the central difference that gives a moving wall's acceleration (s).
+const ACC_EPS: f64 = 1e-5;
+
 impl<V, K, D, B, Vi, G> Solver<V, K, D, B, Vi, G>
 where
     V: Vector,
@@ -37,6 +40,10 @@ where
         self.walls_move = B::PRESENT && !self.walls.is_empty() && motions.iter().any(Option::is_some);
         self.motions = motions;
         self.poses = Vec::with_capacity(self.motions.len());
+        self.poses_around = (
+            Vec::with_capacity(self.motions.len()),
+            Vec::with_capacity(self.motions.len()),
+        );
         if self.walls_move {
             let (lo, hi) = (self.params.domain_min, self.params.domain_max);
             self.wall_grid.reserve(lo, hi, self.walls.len());
@@ -52,7 +59,8 @@ where
 
     /// Places every moving wall particle at time `t`: `x = p + R (x0 - p) + d`, velocity
     /// `d' + omega x (x - p - d)` (both the wall velocity and, for DBC, the velocity the fluid
-    /// sees; mDBC sets the latter from it), ghost vector `R n0`; then re-sorts the walls. Fixed
+    /// sees; mDBC sets the latter from it), ghost vector `R n0`, acceleration by a central
+    /// difference (`update::place_walls`); then re-sorts the walls. Fixed
     /// groups are left as they are. A no-op when nothing moves.
     pub(crate) fn move_walls(&mut self, t: f64) -> Result<(), SolverError> {
         if !self.walls_move {
@@ -64,7 +72,22 @@ where
                 .iter()
                 .map(|m| m.as_ref().map_or(RigidPose::REST, |m| m.pose(t))),
         );
-        crate::update::place_walls(&mut self.walls, &self.poses, &self.motions);
+        let pose_at = |t: f64, m: &Option<WallMotion>| m.as_ref().map_or(RigidPose::REST, |m| m.pose(t));
+        self.poses_around.0.clear();
+        self.poses_around
+            .0
+            .extend(self.motions.iter().map(|m| pose_at(t - ACC_EPS, m)));
+        self.poses_around.1.clear();
+        self.poses_around
+            .1
+            .extend(self.motions.iter().map(|m| pose_at(t + ACC_EPS, m)));
+        crate::update::place_walls(
+            &mut self.walls,
+            &self.poses,
+            (&self.poses_around.0, &self.poses_around.1),
+            ACC_EPS,
+            &self.motions,
+        );
         self.sort_walls()
     }
 }

@@ -42,6 +42,8 @@ fn every_scheme_runs_every_bundled_case() {
             let name = match scheme {
                 DdtScheme::None => "ddt=none",
                 DdtScheme::Molteni => "ddt=Molteni",
+                // without vertical gravity Fourtakas is Molteni, and runs Molteni's loop
+                DdtScheme::Fourtakas | DdtScheme::FourtakasFull if setup.g_down() == 0.0 => "ddt=Molteni",
                 DdtScheme::Fourtakas | DdtScheme::FourtakasFull => "ddt=Fourtakas",
                 DdtScheme::Ferrari => "ddt=Ferrari",
                 DdtScheme::Antuono => "ddt=Antuono",

@@ -1,5 +1,5 @@
 //! A dam break with mDBC (issue 4): the coarse bundled dam break at dp = 0.04 m with mDBC walls
-//! (`velocity: Wall`, the original mDBC), through the impact on the far wall (the front reaches x = 4 m near t = 0.7 s)
+//! (`velocity: Wall`, the original mDBC; and the slip modes, the later variant), through the impact on the far wall (the front reaches x = 4 m near t = 0.7 s)
 //! and the run-up and fall back, to t = 1.6 s. Expected: it runs to the end, and no fluid particle
 //! ever goes through a wall, the two bottom corners included: its centre never passes the first
 //! wall layer, `dp/2` behind the wall surface (outside `[-dp/2, 4 + dp/2] x [-dp/2, inf)`).
@@ -12,22 +12,39 @@ use sph_tests::bundled;
 
 #[test]
 fn mdbc_dam_break_keeps_every_particle_inside_the_tank() {
-    dam_break("Wall");
+    dam_break("Wall").unwrap_or_else(|e| panic!("{e}"));
 }
 
-/// The same with the no-slip and free-slip velocities: both fail. A fluid particle passes the
-/// left wall's first layer as the column leaves that wall (no-slip: particle 25 at
-/// (-0.0275, 0.0823) m, t = 0.55 s; free-slip: particle 150 at (-0.0238, 0.0616) m, t = 1.30 s):
-/// with the wall density clamped at `rho0` and a receding fluid near `rho0`, nothing repels a
-/// particle that drifts towards the wall. Open in issue 4.
+/// The same with the no-slip and free-slip velocities, which default to the later variant
+/// (`PressureClone`) with the no-penetration correction. With the original variant both failed:
+/// a fluid particle passed the left wall's first layer as the column left that wall (no-slip:
+/// t = 0.55 s, free-slip: t = 1.30 s), as nothing repelled a particle drifting to a wall whose
+/// density was clamped at `rho0`.
 #[test]
-#[ignore = "fails: a particle crosses the left wall's first layer (no-slip t = 0.55 s, free-slip t = 1.30 s)"]
 fn mdbc_dam_break_slip_modes() {
-    dam_break("NoSlip");
-    dam_break("FreeSlip");
+    dam_break("NoSlip").unwrap_or_else(|e| panic!("{e}"));
+    dam_break("FreeSlip").unwrap_or_else(|e| panic!("{e}"));
 }
 
-fn dam_break(mode: &str) {
+/// Which part holds the slip modes. Without its no-penetration correction the later variant
+/// lets a no-slip particle through (particle 1000 behind the left wall at t = 0.68 s, measured):
+/// there the correction is what holds the fluid. Free-slip holds without it (its wall velocity
+/// already opposes the normal approach, [`sph_boundary::MdbcVelocity::FreeSlip`]). Run with
+/// `--ignored`; docs/boundaries.md quotes it.
+#[test]
+#[ignore = "measurement for docs/boundaries.md"]
+fn mdbc_dam_break_slip_modes_without_no_penetration() {
+    let no_slip = dam_break("NoSlip, no_penetration: false");
+    eprintln!("NoSlip without no-penetration: {no_slip:?}");
+    assert!(
+        no_slip.is_err(),
+        "no-slip held without no-penetration: update docs/boundaries.md"
+    );
+    dam_break("FreeSlip, no_penetration: false").unwrap_or_else(|e| panic!("{e}"));
+}
+
+/// Runs the dam break; `Err` names the first particle found behind a wall.
+fn dam_break(mode: &str) -> Result<(), String> {
     let boundary = format!("boundary: Mdbc(velocity: {mode})");
     let s = bundled(
         "dambreak2d_coarse.ron",
@@ -62,12 +79,12 @@ fn dam_break(mode: &str) {
                 };
                 let behind = sides.max(-z);
                 worst = worst.max(behind);
-                assert!(
-                    behind <= 0.5 * s.case.dp,
-                    "t = {:.3} s: fluid particle {} at ({x:.4}, {z:.4}) is behind a wall",
-                    snap.time,
-                    snap.id[i]
-                );
+                if behind > 0.5 * s.case.dp {
+                    return Err(format!(
+                        "t = {:.3} s: fluid particle {} at ({x:.4}, {z:.4}) is behind a wall",
+                        snap.time, snap.id[i]
+                    ));
+                }
             }
         }
     }
@@ -85,4 +102,5 @@ fn dam_break(mode: &str) {
     assert_eq!(d.excluded_density, 0, "particles left the density limits");
     assert_eq!(d.active + d.excluded_domain, n0);
     assert!(checks >= 159);
+    Ok(())
 }

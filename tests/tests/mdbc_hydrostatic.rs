@@ -57,18 +57,7 @@ fn mdbc_holds_hydrostatic_pressure_at_the_wall_without_a_gap() {
     if let Ok(path) = std::env::var("SPH_PROFILE_CSV") {
         write_profile(&path, &s, &snap, &snapd);
     }
-    // the issue's bounds: 2 % of rho0 g H in the fluid and at the wall, gap below 0.75 dp
-    assert!(
-        m.fluid_error < 0.02,
-        "mDBC fluid pressure off by {:.2} %",
-        100.0 * m.fluid_error
-    );
-    assert!(
-        m.wall_error < 0.02,
-        "mDBC wall pressure off by {:.2} %",
-        100.0 * m.wall_error
-    );
-    assert!(m.gap < 0.75, "mDBC gap {:.3} dp", m.gap);
+    within_issue_bounds("mDBC", &m);
     sph_tests::guard("hydrostatic_mdbc.fluid_pressure_error", m.fluid_error);
     sph_tests::guard("hydrostatic_mdbc.wall_pressure_error", m.wall_error);
     // DBC, measured the same way: the fluid pressure is as good (0.76 %), and started from the
@@ -82,4 +71,30 @@ fn mdbc_holds_hydrostatic_pressure_at_the_wall_without_a_gap() {
         100.0 * d.wall_error,
         100.0 * m.wall_error
     );
+}
+
+/// The later variant (`PressureClone`, the default of the slip modes; here with no-slip walls and
+/// the no-penetration correction) on the same tank, to the same bounds: the ghost node's
+/// pressure cloned to the wall with `rho0 g` times their height difference gives the wall layers
+/// the hydrostatic pressure at their own depth (`sph-boundary/src/mdbc.rs`).
+#[test]
+fn mdbc_pressure_clone_holds_hydrostatic_pressure() {
+    let (_, _, m) = run("Mdbc(velocity: NoSlip)", "mDBC, PressureClone, no-slip");
+    within_issue_bounds("mDBC (PressureClone)", &m);
+}
+
+/// The issue's bounds: 2 % of `rho0 g H` in the fluid and at the wall, gap below 0.75 dp.
+fn within_issue_bounds(label: &str, m: &Measured) {
+    let pct = |x: f64| 100.0 * x;
+    assert!(
+        m.fluid_error < 0.02,
+        "{label}: fluid pressure off by {:.2} %",
+        pct(m.fluid_error)
+    );
+    assert!(
+        m.wall_error < 0.02,
+        "{label}: wall pressure off by {:.2} %",
+        pct(m.wall_error)
+    );
+    assert!(m.gap < 0.75, "{label}: gap {:.3} dp", m.gap);
 }

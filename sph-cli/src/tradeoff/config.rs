@@ -136,6 +136,8 @@ impl Wall {
                 velocity: MdbcMode::Wall,
                 det_min: None,
                 submerged_min: None,
+                variant: None,
+                no_penetration: None,
             },
         }
     }

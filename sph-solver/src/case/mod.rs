@@ -18,6 +18,7 @@ pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, Bui
 pub use locate::locate;
 pub use schema::*;
 
+use crate::params::Integrator;
 use std::path::Path;
 
 /// Why mDBC refuses a wall of one layer: fluid near it sees too little wall to be held off.
@@ -279,6 +280,14 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
                 return Err(ck.fail(
                     "boundary",
                     format!("submerged_min must lie in [0, 1): a kernel sum is at most 1 (got {v})"),
+                ));
+            }
+        }
+        if let Some((_, true)) = case.boundary.mdbc_variant() {
+            if case.integrator != Integrator::Symplectic {
+                return Err(ck.fail(
+                    "boundary",
+                    "no_penetration corrects the symplectic corrector's update: it needs `integrator: Symplectic` (set `no_penetration: false` for Verlet)".to_string(),
                 ));
             }
         }

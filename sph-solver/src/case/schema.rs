@@ -235,10 +235,54 @@ pub enum BoundaryKind {
         #[serde(default)]
         det_min: Option<f64>,
         /// Smallest ghost-node kernel sum `sum_b V_b W` for a wall particle to count as submerged
-        /// (default 0: off).
+        /// (default 0: off; the original variant only).
         #[serde(default)]
         submerged_min: Option<f64>,
+        /// `Original` (English et al. 2022) or `PressureClone` (DualSPHysics 5.4's mDBC2:
+        /// pressure cloned from the ghost node with the hydrostatic difference, no clamp, wall
+        /// particles with no fluid near switched off). Default: `Original` for `velocity: Wall`,
+        /// `PressureClone` for `NoSlip` and `FreeSlip` (DualSPHysics has its slip modes in mDBC2
+        /// only).
+        #[serde(default)]
+        variant: Option<MdbcVariant>,
+        /// The no-penetration correction of fluid approaching the first wall layer (symplectic
+        /// only). Default: on for the `PressureClone` variant with a slip mode, off otherwise.
+        #[serde(default)]
+        no_penetration: Option<bool>,
     },
+}
+
+/// Which mDBC.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub enum MdbcVariant {
+    /// English et al. (2022): wall density extrapolated from the ghost node, clamped to `rho0`.
+    Original,
+    /// DualSPHysics 5.4's mDBC2 (`sph_boundary::PressureClone`).
+    PressureClone,
+}
+
+impl BoundaryKind {
+    /// The mDBC variant and whether no-penetration is on, defaults applied (`None` for DBC).
+    pub fn mdbc_variant(&self) -> Option<(MdbcVariant, bool)> {
+        match *self {
+            BoundaryKind::Dbc => None,
+            BoundaryKind::Mdbc {
+                velocity,
+                variant,
+                no_penetration,
+                ..
+            } => {
+                let slip = velocity != MdbcMode::Wall;
+                let v = variant.unwrap_or(if slip {
+                    MdbcVariant::PressureClone
+                } else {
+                    MdbcVariant::Original
+                });
+                let np = no_penetration.unwrap_or(v == MdbcVariant::PressureClone && slip);
+                Some((v, np))
+            }
+        }
+    }
 }
 
 /// mDBC's wall velocity mode.
@@ -586,6 +630,8 @@ mod tests {
             velocity: MdbcMode::Wall,
             det_min: None,
             submerged_min: None,
+            variant: None,
+            no_penetration: None,
         };
         let dbc = BoundaryKind::Dbc;
         let with = |scheme, near_wall| DdtSettings {
