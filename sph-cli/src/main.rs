@@ -90,12 +90,6 @@ struct TradeoffArgs {
 }
 
 fn tradeoff(args: TradeoffArgs) -> ExitCode {
-    use sph_cli::tradeoff::config::{Kernel, TradeScene, Wall};
-    use sph_cli::tradeoff::{run_study, TradeoffOptions};
-    let schemes = match parse_schemes(&args.schemes) {
-        Ok(s) => s,
-        Err(e) => return fail(&e),
-    };
     // the report quotes the command that makes its data: a redraw's flag is not part of it
     let command = std::env::args()
         .skip(1)
@@ -103,6 +97,17 @@ fn tradeoff(args: TradeoffArgs) -> ExitCode {
         .fold(String::from("cargo run --release -p sph-cli --"), |acc, a| {
             acc + " " + &a
         });
+    tradeoff_quoting(args, command)
+}
+
+/// The trade study, its report quoting `command` as the one that makes its data.
+fn tradeoff_quoting(args: TradeoffArgs, command: String) -> ExitCode {
+    use sph_cli::tradeoff::config::{Kernel, TradeScene, Wall};
+    use sph_cli::tradeoff::{run_study, TradeoffOptions};
+    let schemes = match parse_schemes(&args.schemes) {
+        Ok(s) => s,
+        Err(e) => return fail(&e),
+    };
     let opts = TradeoffOptions {
         cases_dir: args.cases,
         scenes: or_all(args.scenes, &TradeScene::ALL),
@@ -173,6 +178,10 @@ struct ValidateArgs {
     /// Number of threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// Then run the trade study with its defaults (`sph tradeoff`: only the runs its CSVs
+    /// lack) and rewrite docs/tradeoff.md: one command for both reports.
+    #[arg(long)]
+    with_tradeoff: bool,
 }
 
 fn validate(args: ValidateArgs) -> ExitCode {
@@ -182,9 +191,11 @@ fn validate(args: ValidateArgs) -> ExitCode {
     }
     let command = std::env::args()
         .skip(1)
+        .filter(|a| a != "--with-tradeoff")
         .fold(String::from("cargo run --release -p sph-cli --"), |acc, a| {
             acc + " " + &a
         });
+    let with_tradeoff = args.with_tradeoff;
     let opts = ValidateOptions {
         cases_dir: args.cases,
         refine: args.refine,
@@ -207,7 +218,25 @@ fn validate(args: ValidateArgs) -> ExitCode {
                 rows.len(),
                 opts.plot_dir.display()
             );
-            ExitCode::SUCCESS
+            if !with_tradeoff {
+                return ExitCode::SUCCESS;
+            }
+            let defaults = TradeoffArgs {
+                scenes: Vec::new(),
+                schemes: Vec::new(),
+                walls: Vec::new(),
+                kernels: Vec::new(),
+                jobs: 2,
+                threads_per_job: 1,
+                cases: opts.cases_dir.clone(),
+                out: PathBuf::from("docs/tradeoff"),
+                report: PathBuf::from("docs/tradeoff.md"),
+                render_only: false,
+            };
+            tradeoff_quoting(
+                defaults,
+                String::from("cargo run --release -p sph-cli -- tradeoff"),
+            )
         }
         Err(e) => fail(&e),
     }
