@@ -18,7 +18,8 @@
 //!   two-gauge split, `H = 0.15 m` the wavemaker's target), their mean reflection coefficient,
 //!   and the largest `|T_c - T| / T` of the up-crossing period at 4 to 7 m, over the window
 //!   from [`FLUME_WINDOW_START`] to [`FLUME_END`]. The piston, 0.06 m thick in the case (three
-//!   layers at its 0.02 m), is made three layers thick at the study's spacing.
+//!   layers at its 0.02 m), is made three layers thick at the study's spacing, and the tank's end
+//!   wall behind it is moved back where needed to keep 2 dp between them.
 
 use super::config::{Config, TradeScene, FLUME_END, FLUME_WINDOW_START};
 use crate::validate::{dambreak, hydrostatic, scene, wave_flume};
@@ -93,10 +94,18 @@ pub fn setup(cfg: &Config, cases_dir: &Path) -> Result<Setup, String> {
             &wave_flume::changes(true),
             |case| {
                 apply(cfg, case);
+                let mut back = f64::INFINITY;
                 for w in &mut case.geometry.walls {
                     if w.name.as_deref() == Some("piston") {
                         w.min[0] = w.max[0] - 3.0 * cfg.dp;
+                        back = back.min(w.min[0]);
                     }
+                }
+                // at least 2 dp between the tank's end wall and the piston's back: with less,
+                // the tank's corner particles there mirror into the piston and mDBC refuses the
+                // case (at dp = 0.05 m the thicker piston left 1 dp)
+                for t in &mut case.geometry.tanks {
+                    t.min[0] = t.min[0].min(back - 2.0 * cfg.dp);
                 }
             },
         ),

@@ -467,7 +467,7 @@ fn about(scene: TradeScene) -> String {
              Metrics: *H_I error*, the mean of `|H_I - H| / H` over the gauge pairs 4-5, 5-6 \
              and 6-7 m, H_I the incident height of the two-gauge split (Goda & Suzuki) and H \
              the wavemaker's target (Biesel transfer function, `sph-formulas.md` section 6; the \
-             Pareto metric); the piston is three layers thick at each spacing; *K_r*, their mean reflection coefficient; *period error*, the \
+             Pareto metric); the piston is three layers thick at each spacing, with at least 2 dp between it and the tank's end wall behind it (the tank is lengthened there at dp = 0.05 m: with 1 dp, mDBC has no ghost node for the corner particles); *K_r*, their mean reflection coefficient; *period error*, the \
              largest `|T_c - T| / T` of the up-crossing period at 4 to 7 m.",
             super::config::FLUME_END,
             dps.join(" and "),
