@@ -296,3 +296,47 @@ fn no_penetration_push_rules() {
     let p = push(0.0, 0.5, down, n_k, DVec2::new(0.0, 2.0)).unwrap();
     assert!((p - DVec2::new(0.0, 4.5)).length() < 1e-12, "{p}");
 }
+
+/// The wall's acceleration in pressure cloning: a floor accelerating upward at `a` feels the
+/// effective gravity `g + a`, so its pressure exceeds the one at rest by `rho0 a dp` (ghost node
+/// `dp` above the wall particle, `(g - a_k) . (x_k - x_g)`); an acceleration along the floor
+/// changes nothing. Exact up to the Tait equation's round trip (1e-9 of `p_k` asserted).
+#[test]
+fn pressure_clone_adds_the_wall_acceleration() {
+    let dp = 0.01;
+    let (g, gamma, c0) = (9.81, 7.0, 20.0);
+    let b = RHO0 * c0 * c0 / gamma;
+    let cloud = half_space::<DVec2>(12, dp, |_| 1001.0, |_| DVec2::ZERO);
+    let kernel = KernelFn::<WendlandC2, DVec2>::new(cloud.h);
+    let mut mdbc = Mdbc::new(RHO0, MdbcVelocity::FreeSlip);
+    mdbc.clone = Some(PressureClone::new(b, gamma, dp));
+    let p_wall = |acc: DVec2| {
+        let (mut rho, mut vel, mut weight) = ([0.0], [DVec2::ZERO], [0.0]);
+        mdbc.prepare(
+            &kernel,
+            WallView {
+                pos: &[DVec2::new(0.0, -0.5 * dp)],
+                normal: &[DVec2::new(0.0, dp)],
+                wall_vel: &[DVec2::ZERO],
+                rho: &mut rho,
+                vel: &mut vel,
+                wall_acc: &[acc],
+                gravity: DVec2::new(0.0, -g),
+                weight: &mut weight,
+            },
+            &cloud,
+        );
+        b * ((rho[0] / RHO0).powf(gamma) - 1.0)
+    };
+    let (rest, up, along) = (
+        p_wall(DVec2::ZERO),
+        p_wall(DVec2::new(0.0, 2.0)),
+        p_wall(DVec2::new(3.0, 0.0)),
+    );
+    assert!((up - rest - RHO0 * 2.0 * dp).abs() <= 1e-9 * up, "{up} - {rest}");
+    assert!((along - rest).abs() <= 1e-9 * rest, "{along} vs {rest}");
+    assert!(
+        rest > RHO0 * g * dp,
+        "the ghost's own pressure (rho = 1001) comes on top: {rest}"
+    );
+}

@@ -224,3 +224,51 @@ pub(crate) fn place_walls<V: Vector>(
             *acc = V::from_f64_slice(&[0, 1, 2].map(|i| (v_hi[i] - v_lo[i]) / (2.0 * eps)));
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::place_walls;
+    use crate::particles::WallParticles;
+    use glam::DVec3;
+    use sph_boundary::motion::WallMotion;
+    use std::f64::consts::TAU;
+
+    /// A rolling wall, `theta(t) = Theta sin(omega t)` about the y axis through the pivot: the
+    /// central difference of the material point's velocity equals the rigid-body acceleration
+    /// `theta'' (e_y x r) - theta'^2 r`, `r = x - p`, `theta' = Theta omega cos(omega t)`,
+    /// `theta'' = -Theta omega^2 sin(omega t)`. The difference's truncation is
+    /// `eps^2/6` times the velocity's third derivative, about `1e-10 x |a|` here, and its round-off
+    /// `1e-16 |v| / eps`, about `1e-11`: asserted to 1e-8 m/s^2.
+    #[test]
+    fn moving_walls_get_their_acceleration() {
+        let (amp, period, t, eps) = (0.2, 1.5, 0.37, 1e-5);
+        let pivot = [0.1, 0.0, -0.3];
+        let motion = WallMotion::Roll {
+            pivot,
+            axis: [0.0, 1.0, 0.0],
+            amplitude: amp,
+            period,
+            phase: 0.0,
+            cycles: None,
+        };
+        let x0 = vec![DVec3::new(0.9, 0.0, 0.4), DVec3::new(-0.5, 0.0, 0.2)];
+        let mut w = WallParticles::new(x0, vec![1000.0; 2], 0);
+        let motions = vec![Some(motion.clone())];
+        let (now, lo, hi) = ([motion.pose(t)], [motion.pose(t - eps)], [motion.pose(t + eps)]);
+        place_walls(&mut w, &now, (&lo, &hi), eps, &motions);
+        let om = TAU / period;
+        let (rate, accel) = (amp * om * (om * t).cos(), -amp * om * om * (om * t).sin());
+        for k in 0..2 {
+            let r = w.pos[k] - DVec3::from(pivot);
+            let want = DVec3::Y.cross(r) * accel - r * (rate * rate);
+            let err = (w.wall_acc[k] - want).length();
+            assert!(
+                err < 1e-8,
+                "particle {k}: {} against {want} ({err:e})",
+                w.wall_acc[k]
+            );
+            // and the velocity it came from is the rigid body's, theta' (e_y x r)
+            assert!((w.wall_vel[k] - DVec3::Y.cross(r) * rate).length() < 1e-12);
+        }
+    }
+}

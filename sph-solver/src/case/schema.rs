@@ -293,7 +293,7 @@ pub enum MdbcMode {
     Wall,
     /// `v_k = 2 v_wall - v_g`.
     NoSlip,
-    /// `v_k = v_g`.
+    /// `v_g` with its normal part (relative to the wall) reversed (`sph_boundary::MdbcVelocity`).
     FreeSlip,
 }
 
