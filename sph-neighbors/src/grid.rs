@@ -371,13 +371,60 @@ impl<V: Vector> CellGrid<V> {
     /// and `x - x_j` is the minimum image (see [`CellGrid::set_periodic`]). A non-finite
     /// coordinate on a periodic axis finds nothing.
     #[inline(always)]
-    pub fn for_each_neighbor<F>(&self, x: V, positions: &[V], mut f: F)
+    pub fn for_each_neighbor<F>(&self, x: V, positions: &[V], f: F)
     where
         F: FnMut(usize, V, V::Real),
     {
         if self.any_periodic {
             return self.for_each_neighbor_periodic(x, positions, f);
         }
+        self.scan_cells(x, positions, f);
+    }
+
+    /// The same neighbours as [`CellGrid::for_each_neighbor`], with a state threaded through:
+    /// `state = f(state, j, x - x_j, |x - x_j|^2)` for each, starting from `init`; returns the
+    /// last state.
+    ///
+    /// For hot loops that sum over the neighbours. With `for_each_neighbor` the sums are local
+    /// variables that the closure captures by reference; the periodic query is a separate,
+    /// never-inlined function, so their addresses escape, and the compiler keeps them in memory:
+    /// a load and a store per sum and pair, and the slices the closure reads reloaded each pair
+    /// (a store through an escaped address might change them). Passed by value the state stays
+    /// in registers (the coarse dam break's force loop: 2026-12-17, docs/performance.md).
+    #[inline(always)]
+    pub fn fold_neighbors<S, F>(&self, x: V, positions: &[V], init: S, mut f: F) -> S
+    where
+        S: Copy,
+        F: FnMut(S, usize, V, V::Real) -> S,
+    {
+        if self.any_periodic {
+            return self.fold_neighbors_periodic(x, positions, init, f);
+        }
+        let mut state = init;
+        self.scan_cells(x, positions, |j, r, r2| state = f(state, j, r, r2));
+        state
+    }
+
+    /// [`CellGrid::fold_neighbors`] on a grid with periodic axes: the state lives in this
+    /// never-inlined function, so its address does not escape the caller's loop.
+    #[inline(never)]
+    fn fold_neighbors_periodic<S, F>(&self, x: V, positions: &[V], init: S, mut f: F) -> S
+    where
+        S: Copy,
+        F: FnMut(S, usize, V, V::Real) -> S,
+    {
+        let mut state = init;
+        self.for_each_neighbor_periodic(x, positions, |j, r, r2| state = f(state, j, r, r2));
+        state
+    }
+
+    /// The non-periodic query's cell scan: `f(j, x - x_j, |x - x_j|^2)` for every included
+    /// particle strictly within `cell_size` of `x`.
+    #[inline(always)]
+    fn scan_cells<F>(&self, x: V, positions: &[V], mut f: F)
+    where
+        F: FnMut(usize, V, V::Real),
+    {
         let support2 = self.cell_size * self.cell_size;
         let rel = (x - self.origin) * self.inv_cell;
         let mut lo = [0isize; 3];

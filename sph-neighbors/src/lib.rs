@@ -12,7 +12,10 @@
 //! images. The period must hold at least three cells, so that each neighbour is found once.
 //!
 //! The query [`CellGrid::for_each_neighbor`] takes a generic closure, which inlines into the
-//! caller's loop: no boxed closure, no allocation.
+//! caller's loop: no boxed closure, no allocation. [`CellGrid::fold_neighbors`] is the same
+//! query with a state passed by value, for loops that sum over the neighbours: the sums then stay
+//! in registers (captured by reference, they would be kept in memory, their addresses escaping
+//! into the never-inlined periodic query).
 //!
 //! ## Example
 //! ```
@@ -27,6 +30,8 @@
 //! let mut count = 0;
 //! grid.for_each_neighbor(DVec2::new(5.0, 5.0), &pos, |_j, _r, _r2| count += 1);
 //! assert_eq!(count, 9); // itself, 4 at distance 1 and 4 at sqrt(2) < 1.5
+//! let sum_r2 = grid.fold_neighbors(DVec2::new(5.0, 5.0), &pos, 0.0, |s, _j, _r, r2| s + r2);
+//! assert_eq!(sum_r2, 4.0 * 1.0 + 4.0 * 2.0);
 //! ```
 #![warn(missing_docs)]
 

@@ -14,6 +14,8 @@ use proptest::prelude::*;
 use sph_kernels::Vector;
 use sph_neighbors::{permute, CellGrid, GridError};
 
+mod fold_check;
+
 // ---------------------------------------------------------------------------------------------
 // helpers
 // ---------------------------------------------------------------------------------------------
@@ -41,6 +43,7 @@ fn grid_query<V: Vector<Real = f64>>(
 ) -> Result<Vec<usize>, TestCaseError> {
     let mut hits = Vec::new();
     grid.for_each_neighbor(x, sorted, |j, r, r2| hits.push((j, r, r2)));
+    fold_check::fold_agrees_with(grid, sorted, x, &hits)?;
     let mut out = Vec::with_capacity(hits.len());
     for &(j, r, r2) in &hits {
         prop_assert!(
