@@ -53,10 +53,15 @@ impl<V: Vector> DensityDiffusion<V> for Antuono<V::Real> {
     }
 
     #[inline(always)]
-    fn pair(&self, p: &DdtPair<V>, g_a: &V, g_b: &V) -> V::Real {
+    fn coefficient(&self) -> V::Real {
+        self.coef
+    }
+
+    #[inline(always)]
+    fn pair_unscaled(&self, p: &DdtPair<V>, g_a: &V, g_b: &V) -> V::Real {
         let two = V::Real::from_f64(2.0);
         // psi . grad W = F r^2 / (r^2 + eta^2) (2 (rho_a - rho_b) - (g_a + g_b) . r_ab)
-        self.coef * p.f_ab * p.r2 * p.inv_r2_eta2 * (two * (p.rho_a - p.rho_b) - (*g_a + *g_b).dot(p.r_ab))
+        p.f_ab * p.r2 * p.inv_r2_eta2 * (two * (p.rho_a - p.rho_b) - (*g_a + *g_b).dot(p.r_ab))
     }
 
     fn near_wall(&self) -> NearWall {

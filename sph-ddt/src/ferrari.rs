@@ -33,9 +33,13 @@ impl<V: Vector> DensityDiffusion<V> for Ferrari<V::Real> {
     type Gradient = ();
     type Accumulator = ();
     #[inline(always)]
-    fn pair(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
+    fn coefficient(&self) -> V::Real {
+        self.delta
+    }
+    #[inline(always)]
+    fn pair_unscaled(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
         // (r_ab . grad W) / |r_ab| = F_ab |r_ab|
-        self.delta * p.c_a.max(p.c_b) * (p.rho_a - p.rho_b) * p.f_ab * p.r2.sqrt()
+        p.c_a.max(p.c_b) * (p.rho_a - p.rho_b) * p.f_ab * p.r2.sqrt()
     }
     fn near_wall(&self) -> NearWall {
         self.near_wall

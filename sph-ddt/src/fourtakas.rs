@@ -11,10 +11,21 @@ use sph_kernels::{Real, Vector};
 /// `g > 0` the magnitude of the vertical gravity. It cancels the hydrostatic part of
 /// `rho_a - rho_b`, so a still tank gets no diffusion, at Molteni's cost.
 ///
-/// `(1 + x)^(1/gamma) - 1` is evaluated by its Taylor series to fourth order when `|x| < 0.01`
-/// (the truncation error is below `|x|^5 / gamma`, i.e. `1.5e-11 rho0` at `|x| = 0.01`; in a
-/// 1 m tank with `c0 = 20 sqrt(gH)` and `h = 0.014 m`, `|x| < 7 g (2h) / c0^2 = 4.9e-4`), avoiding a `powf` per
-/// pair, and exactly otherwise.
+/// `rho^H_ab` is evaluated by its Taylor series to second order in `x = k z_ab`, `k = rho0 g / B`,
+/// `m = 1/gamma`: `rho^H_ab = rho0 (m x + m (m-1)/2 x^2) = z_ab (a1 + a2 z_ab)`, two constants
+/// folded once, so a pair pays one multiply-add and one multiply for it (the series to fourth
+/// order with a `powf` fallback, used before 2026-12-17, cost 28 instructions a pair, more than
+/// the rest of the term). The remainder is `rho0 m (m-1)(m-2)/6 x^3 (1 + xi)^(m-3)` for some
+/// `xi` between 0 and `x`: at most `0.038 rho0 |x|^3 (1 - |x|)^(m-3)`, `0.27 x^2` of the leading
+/// term `rho0 m x`, with `|x| <= 2 k h = 2 gamma g h / c0^2` inside the kernel support
+/// (`4.9e-4` for the coarse dam break, `h = 0.028 m`, `c0 = 88.6 m/s`; `0.014` for
+/// `c0 = 10 sqrt(g H)` and `h = H/10`, a relative `5e-5`). The scheme's own error on a still
+/// tank is larger everywhere but at the surface itself: the pair formula treats `a` as if it
+/// were at the surface, a relative error `(1 - m) k d_a` at depth `d_a`, above the remainder's
+/// `0.27 (2 k h)^2` once `d_a > 1.3 k h^2` (`1e-5 m` in the dam break). The remainder is also
+/// odd in `z_ab`, so it cancels pair by pair on a symmetric neighbourhood; the second-order
+/// term, which does not, is kept exactly (docs/performance.md says why a first-order version
+/// was rejected). [`Fourtakas::hydrostatic_difference_exact`] is the formula as published.
 #[derive(Clone, Copy, Debug)]
 pub struct Fourtakas<R> {
     coef: R,
@@ -22,9 +33,9 @@ pub struct Fourtakas<R> {
     /// `rho0 g / B`.
     k: R,
     inv_gamma: R,
-    /// The series coefficients `m, (m-1)/2, (m-2)/3, (m-3)/4`, `m = 1/gamma` (precomputed: no
-    /// division per pair).
-    series: [R; 4],
+    /// `rho0 m k` and `rho0 m (m - 1)/2 k^2`: `rho^H_ab = z_ab (a1 + a2 z_ab)`.
+    a1: R,
+    a2: R,
     near_wall: NearWall,
 }
 
@@ -34,35 +45,29 @@ impl<R: Real> Fourtakas<R> {
     #[allow(clippy::too_many_arguments)]
     pub fn new(delta: R, h: R, c0: R, rho0: R, g: R, b: R, gamma: R, near_wall: NearWall) -> Self {
         let m = R::ONE / gamma;
-        let one = R::ONE;
+        let k = rho0 * g / b;
         Self {
             coef: R::from_f64(2.0) * delta * h * c0,
             rho0,
-            k: rho0 * g / b,
+            k,
             inv_gamma: m,
-            series: [
-                m,
-                (m - one) / R::from_f64(2.0),
-                (m - R::from_f64(2.0)) / R::from_f64(3.0),
-                (m - R::from_f64(3.0)) / R::from_f64(4.0),
-            ],
+            a1: rho0 * m * k,
+            a2: rho0 * m * (m - R::ONE) / R::from_f64(2.0) * k * k,
             near_wall,
         }
     }
 
-    /// The hydrostatic density difference `rho^H_ab` for a height difference `z_ab`.
+    /// The hydrostatic density difference `rho^H_ab` for a height difference `z_ab`, to second
+    /// order in `k z_ab` (the type's documentation gives the remainder).
     #[inline(always)]
     pub fn hydrostatic_difference(&self, z_ab: R) -> R {
-        let x = self.k * z_ab;
-        let one = R::ONE;
-        let s = if x.abs() < R::from_f64(0.01) {
-            // (1+x)^m - 1 = m x (1 + (m-1)/2 x (1 + (m-2)/3 x (1 + (m-3)/4 x)))
-            let [c1, c2, c3, c4] = self.series;
-            c1 * x * (one + c2 * x * (one + c3 * x * (one + c4 * x)))
-        } else {
-            (one + x).powf(self.inv_gamma) - one
-        };
-        self.rho0 * s
+        z_ab * (self.a1 + self.a2 * z_ab)
+    }
+
+    /// `rho^H_ab = rho0 ((1 + k z_ab)^(1/gamma) - 1)` as published (one `powf`): the reference for
+    /// [`Fourtakas::hydrostatic_difference`].
+    pub fn hydrostatic_difference_exact(&self, z_ab: R) -> R {
+        self.rho0 * ((R::ONE + self.k * z_ab).powf(self.inv_gamma) - R::ONE)
     }
 }
 
@@ -71,9 +76,13 @@ impl<V: Vector> DensityDiffusion<V> for Fourtakas<V::Real> {
     type Gradient = ();
     type Accumulator = ();
     #[inline(always)]
-    fn pair(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
+    fn coefficient(&self) -> V::Real {
+        self.coef
+    }
+    #[inline(always)]
+    fn pair_unscaled(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
         let rho_h = self.hydrostatic_difference(p.r_ab.vertical());
-        self.coef * (p.rho_a - p.rho_b + rho_h) * p.f_ab * p.r2 * p.inv_r2_eta2
+        (p.rho_a - p.rho_b + rho_h) * p.f_ab * p.r2 * p.inv_r2_eta2
     }
     fn near_wall(&self) -> NearWall {
         self.near_wall

@@ -70,12 +70,17 @@ impl<V: Vector> DensityDiffusion<V> for Green<V::Real> {
     }
 
     #[inline(always)]
-    fn pair(&self, p: &DdtPair<V>, g_a: &V, g_b: &V) -> V::Real {
+    fn coefficient(&self) -> V::Real {
+        self.delta
+    }
+
+    #[inline(always)]
+    fn pair_unscaled(&self, p: &DdtPair<V>, g_a: &V, g_b: &V) -> V::Real {
         let d = p.rho_a - p.rho_b;
         let phi_sum = van_albada(g_a.dot(p.r_ab), d) + van_albada(g_b.dot(p.r_ab), d);
         let jump = d * (V::Real::ONE - V::Real::from_f64(0.5) * phi_sum);
         // (r_ab . grad W) / |r_ab| = F_ab |r_ab|
-        self.delta * p.c_a.max(p.c_b) * jump * p.f_ab * p.r2.sqrt()
+        p.c_a.max(p.c_b) * jump * p.f_ab * p.r2.sqrt()
     }
 
     fn near_wall(&self) -> NearWall {

@@ -31,8 +31,12 @@ impl<V: Vector> DensityDiffusion<V> for Molteni<V::Real> {
     type Gradient = ();
     type Accumulator = ();
     #[inline(always)]
-    fn pair(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
-        self.coef * (p.rho_a - p.rho_b) * p.f_ab * p.r2 * p.inv_r2_eta2
+    fn coefficient(&self) -> V::Real {
+        self.coef
+    }
+    #[inline(always)]
+    fn pair_unscaled(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
+        (p.rho_a - p.rho_b) * p.f_ab * p.r2 * p.inv_r2_eta2
     }
     fn near_wall(&self) -> NearWall {
         self.near_wall

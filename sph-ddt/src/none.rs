@@ -14,7 +14,11 @@ impl<V: Vector> DensityDiffusion<V> for NoDiffusion {
     type Gradient = ();
     type Accumulator = ();
     #[inline(always)]
-    fn pair(&self, _: &DdtPair<V>, _: &(), _: &()) -> V::Real {
+    fn coefficient(&self) -> V::Real {
+        V::Real::ZERO
+    }
+    #[inline(always)]
+    fn pair_unscaled(&self, _: &DdtPair<V>, _: &(), _: &()) -> V::Real {
         V::Real::ZERO
     }
     fn near_wall(&self) -> NearWall {

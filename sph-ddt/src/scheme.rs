@@ -7,7 +7,10 @@ use sph_kernels::Vector;
 /// A density diffusion term `D_a = sum_b delta h c psi_ab . grad_a W_ab V_b`
 /// (`sph-formulas.md` section 3).
 ///
-/// The solver adds `pair(...) * V_b` over the neighbours of `a`. Schemes that need a per-particle
+/// The solver adds `pair_unscaled(...) * V_b` over the neighbours of `a` and multiplies the sum
+/// once by [`DensityDiffusion::coefficient`] (the scheme's constant factor, so that it costs one
+/// multiplication per particle, not one per pair); [`DensityDiffusion::pair`] is the product of the
+/// two, the whole pair term. Schemes that need a per-particle
 /// quantity first (Antuono's renormalised density gradient, `<grad rho>^L_a`) set
 /// [`DensityDiffusion::NEEDS_PREPASS`]; the solver then runs one extra neighbour pass that feeds
 /// [`DensityDiffusion::prepass_pair`] and stores [`DensityDiffusion::prepass_finish`] per particle,
@@ -36,8 +39,20 @@ pub trait DensityDiffusion<V: Vector>: Copy + Send + Sync + Debug + 'static {
         Self::Gradient::default()
     }
 
-    /// `delta h c psi_ab . grad_a W_ab` for one pair (the solver multiplies by `V_b`).
-    fn pair(&self, pair: &DdtPair<V>, g_a: &Self::Gradient, g_b: &Self::Gradient) -> V::Real;
+    /// The constant factor of the term (`2 delta h c0` for Molteni's form, `delta` for Ferrari's),
+    /// taken out of the sum over the neighbours.
+    fn coefficient(&self) -> V::Real;
+
+    /// The pair term without [`DensityDiffusion::coefficient`]: `pair = coefficient *
+    /// pair_unscaled` (the solver multiplies by `V_b`).
+    fn pair_unscaled(&self, pair: &DdtPair<V>, g_a: &Self::Gradient, g_b: &Self::Gradient) -> V::Real;
+
+    /// `delta h c psi_ab . grad_a W_ab` for one pair (multiplied by `V_b` and summed over `b`, it
+    /// is `D_a`).
+    #[inline(always)]
+    fn pair(&self, pair: &DdtPair<V>, g_a: &Self::Gradient, g_b: &Self::Gradient) -> V::Real {
+        self.coefficient() * self.pair_unscaled(pair, g_a, g_b)
+    }
 
     /// The near-wall policy.
     fn near_wall(&self) -> NearWall;

@@ -340,6 +340,34 @@ fn find<'a>(evals: &'a [Eval], prefix: &str) -> &'a Eval {
     evals.iter().find(|e| e.name.starts_with(prefix)).unwrap()
 }
 
+/// Fourtakas's term with `rho^H_ab` as published (`powf`), the reference for the shipped type,
+/// which takes its Taylor series to second order.
+#[derive(Clone, Copy, Debug)]
+struct PublishedFourtakas(Fourtakas<f64>);
+
+impl<V: TestVector> DensityDiffusion<V> for PublishedFourtakas {
+    const NAME: &'static str = "PublishedFourtakas";
+    type Gradient = ();
+    type Accumulator = ();
+    fn coefficient(&self) -> f64 {
+        DensityDiffusion::<V>::coefficient(&self.0)
+    }
+    fn pair_unscaled(&self, p: &DdtPair<V>, _: &(), _: &()) -> f64 {
+        let rho_h = self.0.hydrostatic_difference_exact(p.r_ab.vertical());
+        (p.rho_a - p.rho_b + rho_h) * p.f_ab * p.r2 * p.inv_r2_eta2
+    }
+    fn near_wall(&self) -> NearWall {
+        DensityDiffusion::<V>::near_wall(&self.0)
+    }
+}
+
+/// The bound on `|rho^H_ab|`'s series remainder for `x = k z_ab` (`Fourtakas`'s documentation):
+/// `|rho0 m (m-1)(m-2)/6| |x|^3 (1 - |x|)^(m-3)`.
+fn series_remainder_bound(x: f64) -> f64 {
+    let m = 1.0 / GAMMA;
+    RHO0 * (m * (m - 1.0) * (m - 2.0) / 6.0).abs() * x.abs().powi(3) * (1.0 - x.abs()).powf(m - 3.0)
+}
+
 /// A random jittered cloud: lattice sizes, `h / dp`, jitter and density noise in [-1, 1].
 #[derive(Clone, Debug)]
 struct CloudSpec {
@@ -420,13 +448,15 @@ fn conservation<V: TestVector>(cloud: &Cloud<V>) -> Result<(), TestCaseError> {
     let kernel = KernelFn::<WendlandC2, V>::new(h);
     let m = 1.0 / GAMMA;
     let k = cloud.k();
-    let (mut even, mut second_order) = (0.0, 0.0);
+    let (mut even, mut even_published, mut second_order) = (0.0, 0.0, 0.0);
     for a in 0..cloud.pos.len() {
         for &bb in &cloud.nb[a] {
             let p = cloud.pair(a, bb, &kernel);
             let p_ab = 2.0 * DELTA * h * c0 * p.f_ab * p.r2 * p.inv_r2_eta2 * vol[a] * vol[bb];
             let z = p.r_ab.vertical();
             even += p_ab * 0.5 * (f.hydrostatic_difference(z) + f.hydrostatic_difference(-z));
+            even_published +=
+                p_ab * 0.5 * (f.hydrostatic_difference_exact(z) + f.hydrostatic_difference_exact(-z));
             second_order += p_ab * RHO0 * m * (m - 1.0) / 2.0 * (k * z).powi(2);
         }
     }
@@ -445,10 +475,14 @@ fn conservation<V: TestVector>(cloud: &Cloud<V>) -> Result<(), TestCaseError> {
     );
     // the residual is exactly the even part of rho^H (to rounding, as the exact schemes above)
     prop_assert!(identity_err <= CONSERVATION_TOL, "{sum:e} vs {even:e}");
-    // and that is the O((k z)^2) term of the reference: e(z) relative to its leading term is
-    // 1 + (m-2)(m-3)/12 (k z)^2 + ..., (m-2)(m-3)/12 = 0.44, |z| < 2h (measured up to
-    // 1.1e-5 = 0.08 (k 2h)^2 in 3D, where H >= 5 dp makes k largest)
-    let correction = even / second_order - 1.0;
+    // the shipped series stops at second order, so its even part is exactly that term (to
+    // rounding: 1e-12 relative, a thousand times the sums' round-off) ...
+    let series = even / second_order - 1.0;
+    prop_assert!(series.abs() <= 1e-12, "{series:e}");
+    // ... and that is the O((k z)^2) term of the reference: the published e(z) relative to its
+    // leading term is 1 + (m-2)(m-3)/12 (k z)^2 + ..., (m-2)(m-3)/12 = 0.44, |z| < 2h (measured
+    // up to 1.1e-5 = 0.08 (k 2h)^2 in 3D, where H >= 5 dp makes k largest)
+    let correction = even_published / second_order - 1.0;
     prop_assert!(
         correction >= 0.0 && correction <= 0.5 * (k * 2.0 * h).powi(2),
         "{correction:e}"
@@ -679,6 +713,8 @@ fn hydrostatic<V: TestVector>(n: &[usize], hdp: f64) -> f64 {
     let evals = all_schemes(&cloud, 1.0, G);
     let (molteni, ferrari) = (find(&evals, "Molteni"), find(&evals, "Ferrari"));
     let (fourtakas, antuono) = (find(&evals, "Fourtakas"), find(&evals, "Antuono"));
+    let fourtakas_scheme = Fourtakas::new(DELTA, h, cloud.c0(), RHO0, G, cloud.tait_b(), GAMMA, NW);
+    let published = run(PublishedFourtakas(fourtakas_scheme), &cloud).1;
     let all: Vec<usize> = (0..cloud.pos.len()).collect();
     let top: Vec<usize> = all
         .iter()
@@ -753,16 +789,48 @@ fn hydrostatic<V: TestVector>(n: &[usize], hdp: f64) -> f64 {
     let mut worst_top: f64 = 0.0;
     for &a in &top {
         let expected = 1.0 - (1.0 + k * depth(cloud.pos[a])).powf(1.0 - m);
-        worst_top = worst_top.max((fourtakas.d[a] / molteni.d[a] / expected - 1.0).abs());
+        worst_top = worst_top.max((published.d[a] / molteni.d[a] / expected - 1.0).abs());
     }
     let mut worst_interior: f64 = 0.0;
     for &a in &interior {
         let u = 1.0 + k * depth(cloud.pos[a]);
         let expected = ((m - 1.0) / 2.0 * (1.0 - u.powf(m - 2.0)) - m * (1.0 - u.powf(m - 1.0)) / u)
             / ((1.0 + m) / 2.0 * u.powf(m - 2.0));
-        worst_interior = worst_interior.max((fourtakas.d[a] / molteni.d[a] / expected - 1.0).abs());
+        worst_interior = worst_interior.max((published.d[a] / molteni.d[a] / expected - 1.0).abs());
     }
-    eprintln!("  Fourtakas / Molteni against the expansion: off by {worst_top:.2e} (top layer), {worst_interior:.2e} (interior), relative");
+    // the shipped term (second-order series) against the published one: per particle within the
+    // sum over its pairs of |2 delta h c0 F r^2 / (r^2 + eta^2) V_b| times the remainder bound of
+    // rho^H_ab (the triangle inequality; no tolerance of our choosing)
+    let kernel = KernelFn::<WendlandC2, V>::new(h);
+    let vol = cloud.volumes();
+    let coef = DensityDiffusion::<V>::coefficient(&fourtakas_scheme);
+    let (mut worst_series, mut series_interior): (f64, f64) = (0.0, 0.0);
+    for &a in &all {
+        let bound: f64 = cloud.nb[a]
+            .iter()
+            .map(|&b| {
+                let p = cloud.pair(a, b, &kernel);
+                (coef * p.f_ab * p.r2 * p.inv_r2_eta2 * vol[b]).abs()
+                    * series_remainder_bound(k * p.r_ab.vertical())
+            })
+            .sum();
+        let diff = (fourtakas.d[a] - published.d[a]).abs();
+        assert!(
+            diff <= bound * (1.0 + 1e-9) + 1e-12 * fourtakas.scale[a],
+            "series against published at {:?}: {diff:e} > {bound:e}",
+            cloud.pos[a]
+        );
+        worst_series = worst_series.max(diff / published.d[a].abs());
+        if interior.contains(&a) {
+            series_interior = series_interior.max(diff / published.d[a].abs());
+        }
+    }
+    eprintln!("  Fourtakas series / published: max |difference| {worst_series:.2e} of the published D_a ({series_interior:.2e} in the interior)");
+    report(
+        &format!("hydrostatic/Fourtakas/series-vs-published/{tag}"),
+        worst_series,
+    );
+    eprintln!("  Fourtakas (published) / Molteni against the expansion: off by {worst_top:.2e} (top layer), {worst_interior:.2e} (interior), relative");
     report(
         &format!("hydrostatic/Fourtakas/top-vs-expansion-over-k2h/{tag}"),
         worst_top / (k * 2.0 * h),

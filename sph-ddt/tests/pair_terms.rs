@@ -103,18 +103,36 @@ fn fourtakas_cancels_the_hydrostatic_difference() {
     }
 }
 
+/// The second-order series against the published power: the difference is the Taylor remainder
+/// `rho0 m (m-1)(m-2)/6 x^3 (1 + xi)^(m-3)`, `x = k z`, bounded by its value at `xi = -|x|`
+/// (the doc of `Fourtakas`); checked from the bundled cases' `|x| <= 5e-4` to `|x| = 0.3`, far
+/// beyond any kernel support. The error must also be at least a tenth of the bound's leading
+/// term where that term is well above round-off: the series is second order, not exact, and the
+/// test would catch a silently different truncation.
 #[test]
 fn hydrostatic_difference_series_matches_the_exact_power() {
-    let c0 = 20.0;
-    let b = RHO0 * c0 * c0 / GAMMA;
-    let f = Fourtakas::new(0.1, 0.01, c0, RHO0, G, b, GAMMA, NearWall::SwitchOff);
-    let k = RHO0 * G / b;
-    for z in [-0.5, -0.05, -1e-3, 0.0, 1e-3, 0.05, 0.2, 0.5] {
-        let exact = RHO0 * ((1.0 + k * z).powf(1.0 / GAMMA) - 1.0);
-        let got = f.hydrostatic_difference(z);
-        // the series is used for |k z| < 0.01: its truncation error is below |k z|^5 / 7 rho0
-        let tol = RHO0 * (k * z).abs().powi(5) + 1e-12 * RHO0;
-        assert!((got - exact).abs() <= tol, "z {z}: {got} vs {exact}");
+    let m = 1.0 / GAMMA;
+    let c3 = m * (m - 1.0) * (m - 2.0) / 6.0;
+    for c0 in [20.0, 88.6] {
+        let b = RHO0 * c0 * c0 / GAMMA;
+        let f = Fourtakas::new(0.1, 0.01, c0, RHO0, G, b, GAMMA, NearWall::SwitchOff);
+        let k = RHO0 * G / b;
+        for x in [-0.3, -0.05, -0.014, -5e-4, 0.0, 5e-4, 0.014, 0.05, 0.3] {
+            let z = x / k;
+            let exact = f.hydrostatic_difference_exact(z);
+            assert!((exact - RHO0 * ((1.0 + x).powf(m) - 1.0)).abs() <= 1e-12 * RHO0);
+            let got = f.hydrostatic_difference(z);
+            let lead = RHO0 * c3.abs() * x.abs().powi(3);
+            let bound = lead * (1.0 - x.abs()).powf(m - 3.0) + 1e-12 * RHO0;
+            let err = (got - exact).abs();
+            assert!(err <= bound, "x {x}: {got} vs {exact}, error {err:e} > {bound:e}");
+            if lead > 1e-9 * RHO0 {
+                assert!(
+                    err >= 0.1 * lead,
+                    "x {x}: error {err:e} below the remainder {lead:e}"
+                );
+            }
+        }
     }
 }
 
