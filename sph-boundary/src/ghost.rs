@@ -2,7 +2,7 @@
 //! (English et al. 2022), its fallbacks' ingredients and its conditioning.
 
 use crate::model::FluidSampler;
-use crate::small_system::{inverse, solve};
+use crate::small_system::{solve, solve_and_invert};
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
 
 /// The fluid around one ghost node `x_g`, gathered once; both mDBC variants decide from it.
@@ -27,6 +27,17 @@ pub struct GhostSample<V: Vector> {
     pub kernel_sum: V::Real,
 }
 
+/// The sums of one ghost node's gather: the moment matrix of the first-order correction, its
+/// right-hand side, the Shepard sum and the kernel-weighted velocity.
+#[derive(Clone, Copy)]
+struct GhostSums<V: Vector> {
+    a: [[V::Real; 4]; 4],
+    rhs: [V::Real; 4],
+    shepard: V::Real,
+    vel: V,
+    any: bool,
+}
+
 /// Gathers the fluid within the kernel support of the ghost node `x_g`; `None` when no fluid
 /// particle is there. The condition number is computed only when `dp` (its scale) is given
 /// (infinite otherwise: the original variant does not use it and skips the inverse).
@@ -39,20 +50,29 @@ pub fn sample_ghost<V: Vector, K: Kernel, S: FluidSampler<V>>(
 ) -> Option<GhostSample<V>> {
     let dim = V::DIM;
     let zero = V::Real::ZERO;
-    let mut a = [[zero; 4]; 4];
-    let mut rhs = [zero; 4];
-    let mut shepard = zero;
-    let mut vel = V::ZERO;
-    let mut any = false;
-    fluid.for_each_fluid_near(x_g, |r_gb, r2, m_b, rho_b, v_b| {
+    let init = GhostSums {
+        a: [[zero; 4]; 4],
+        rhs: [zero; 4],
+        shepard: zero,
+        vel: V::ZERO,
+        any: false,
+    };
+    let sums = fluid.fold_fluid_near(x_g, init, |mut s, r_gb, r2, m_b, rho_b, v_b| {
+        let GhostSums {
+            a,
+            rhs,
+            shepard,
+            vel,
+            any,
+        } = &mut s;
         let r = r2.sqrt();
         let w = kernel.value(r);
         let grad = r_gb * kernel.grad_factor(r);
         let v_b_vol = m_b / rho_b;
         let x_bg = -r_gb;
-        any = true;
-        shepard += v_b_vol * w;
-        vel += v_b * (v_b_vol * w);
+        *any = true;
+        *shepard += v_b_vol * w;
+        *vel += v_b * (v_b_vol * w);
         // row 0: [W, x_bg W]; row 1 + i: [d_i W, x_bg d_i W]
         a[0][0] += v_b_vol * w;
         rhs[0] += m_b * w;
@@ -67,17 +87,33 @@ pub fn sample_ghost<V: Vector, K: Kernel, S: FluidSampler<V>>(
                 a[1 + i][1 + j] += v_b_vol * x_bg.get(j) * gi;
             }
         }
+        s
     });
+    let GhostSums {
+        a,
+        rhs,
+        shepard,
+        vel,
+        any,
+    } = sums;
     if !any || shepard <= zero {
         return None;
     }
     let n = dim + 1;
-    let (det, x) = solve(a, rhs, n);
-    let corrected = x.map(|x| (x[0], V::from_fn(|i| x[1 + i])));
-    let condition = match dp.and_then(|dp| inverse(a, n).map(|inv| (dp, inv))) {
-        Some((dp, inv)) => dp * dp * inf_norm(&a, n) * inf_norm(&inv, n),
-        None => V::Real::from_f64(f64::INFINITY),
+    let infinite = V::Real::from_f64(f64::INFINITY);
+    let (det, x, condition) = match dp {
+        // one elimination for the solution and the inverse (the condition number's)
+        Some(dp) => {
+            let (det, x, inv) = solve_and_invert(a, rhs, n);
+            let condition = inv.map_or(infinite, |inv| dp * dp * inf_norm(&a, n) * inf_norm(&inv, n));
+            (det, x, condition)
+        }
+        None => {
+            let (det, x) = solve(a, rhs, n);
+            (det, x, infinite)
+        }
     };
+    let corrected = x.map(|x| (x[0], V::from_fn(|i| x[1 + i])));
     Some(GhostSample {
         corrected,
         det,

@@ -6,9 +6,15 @@ use sph_kernels::{Kernel, KernelFn, Vector};
 /// Read access to the fluid around a point, as a wall model needs it (mDBC interpolates the fluid
 /// at ghost nodes). The solver implements it over its neighbour grid.
 pub trait FluidSampler<V: Vector>: Sync {
-    /// Calls `f(x - x_b, |x - x_b|^2, m_b, rho_b, v_b)` for every fluid particle `b` within the
-    /// kernel support of `x`.
-    fn for_each_fluid_near<F: FnMut(V, V::Real, V::Real, V::Real, V)>(&self, x: V, f: F);
+    /// `state = f(state, x - x_b, |x - x_b|^2, m_b, rho_b, v_b)` for every fluid particle `b`
+    /// within the kernel support of `x`, starting from `init`; returns the last state. The sums
+    /// are threaded through by value, not captured by reference, so that a sampler whose query
+    /// is not fully inlined (the solver's grid, with its periodic branch) does not force them
+    /// into memory (`sph_neighbors::CellGrid::fold_neighbors`).
+    fn fold_fluid_near<S, F>(&self, x: V, init: S, f: F) -> S
+    where
+        S: Copy,
+        F: FnMut(S, V, V::Real, V::Real, V::Real, V) -> S;
 }
 
 /// The wall particles' arrays that a wall model may update before a force evaluation.

@@ -20,14 +20,20 @@ struct Cloud<V: Vector> {
 }
 
 impl<V: Vector<Real = f64>> FluidSampler<V> for Cloud<V> {
-    fn for_each_fluid_near<F: FnMut(V, f64, f64, f64, V)>(&self, x: V, mut f: F) {
+    fn fold_fluid_near<S, F>(&self, x: V, init: S, mut f: F) -> S
+    where
+        S: Copy,
+        F: FnMut(S, V, f64, f64, f64, V) -> S,
+    {
+        let mut state = init;
         for b in 0..self.pos.len() {
             let r = x - self.pos[b];
             let r2 = r.dot(r);
             if r2 < 4.0 * self.h * self.h {
-                f(r, r2, self.mass, self.rho[b], self.vel[b]);
+                state = f(state, r, r2, self.mass, self.rho[b], self.vel[b]);
             }
         }
+        state
     }
 }
 

@@ -29,10 +29,41 @@ struct FluidNeighbourhood<'a, V: Vector> {
 
 impl<V: Vector> FluidSampler<V> for FluidNeighbourhood<'_, V> {
     #[inline(always)]
-    fn for_each_fluid_near<F: FnMut(V, V::Real, V::Real, V::Real, V)>(&self, x: V, mut f: F) {
-        self.grid.for_each_neighbor(x, self.pos, |b, r, r2| {
-            f(r, r2, self.mass, self.rho[b], self.vel[b])
-        });
+    fn fold_fluid_near<S, F>(&self, x: V, init: S, mut f: F) -> S
+    where
+        S: Copy,
+        F: FnMut(S, V, V::Real, V::Real, V::Real, V) -> S,
+    {
+        self.grid.fold_neighbors(x, self.pos, init, |s, b, r, r2| {
+            f(s, r, r2, self.mass, self.rho[b], self.vel[b])
+        })
+    }
+}
+
+/// The sums of one fluid particle's force loop over its neighbours.
+#[derive(Clone, Copy)]
+struct PairSums<V: Vector> {
+    /// `dv_a/dt` without gravity.
+    acc: V,
+    /// The continuity sum.
+    cont: V::Real,
+    /// The diffusion sum without the scheme's coefficient and the mass.
+    diff: V::Real,
+    /// `max_b |v_ab . r_ab / (r^2 + eta^2)|`, for the time step.
+    vmax: V::Real,
+    /// Whether any wall particle is within the support.
+    has_wall: bool,
+}
+
+/// `max(m, x)` where a NaN `x` leaves `m`, as `f64::max` would, in one comparison (`f64::max`
+/// also handles a NaN `m`, which the running maximum, starting at 0, never is: six instructions
+/// instead of one on x86-64).
+#[inline(always)]
+fn larger<R: Real>(m: R, x: R) -> R {
+    if x > m {
+        x
+    } else {
+        m
     }
 }
 
@@ -100,8 +131,8 @@ where
                 .for_each(|(a, g)| {
                     let xa = fluid.pos[a];
                     let rho_a = fluid.rho[a];
-                    let mut acc = D::Accumulator::default();
-                    fgrid.for_each_neighbor(xa, &fluid.pos[..n], |b, r_ab, r2| {
+                    let init = D::Accumulator::default();
+                    let acc = fgrid.fold_neighbors(xa, &fluid.pos[..n], init, |mut acc, b, r_ab, r2| {
                         if b != a {
                             let rho_b = fluid.rho[b];
                             let inv_r2_eta2 = V::Real::ONE / (r2 + eta2);
@@ -117,23 +148,34 @@ where
                             };
                             ddt.prepass_pair(&mut acc, &pair, m / rho_b);
                         }
+                        acc
                     });
                     *g = ddt.prepass_finish(acc);
                 });
         }
-        let ddt_grad = &self.ddt_gradient;
+        let ddt_grad: &[D::Gradient] = if D::NEEDS_PREPASS {
+            &self.ddt_gradient[..n]
+        } else {
+            &[]
+        };
 
         // DBC: wall continuity over fluid neighbours
         if B::WALL_CONTINUITY && self.wall_model.integrates_continuity() {
             wall_continuity(&mut self.walls, fluid, n, fgrid, &kernel, m);
         }
-        let walls_ro = &self.walls;
+        let w = &self.walls;
+        let (wpos, wvel, wrho, wpress, wweight) =
+            (&w.pos[..], &w.vel[..], &w.rho[..], &w.press[..], &w.weight[..]);
 
         let gravity = self.body.acceleration();
         let visc = self.viscosity;
         let near_wall = ddt.near_wall();
+        let ddt_scale = ddt.coefficient() * m;
         let f = &mut self.fluid;
-        let (pos, vel, rho, press) = (&f.pos, &f.vel, &f.rho, &f.press);
+        // slices of the active fluid, all of length n: the pair loop indexes them with the
+        // neighbour's index, which the query takes from `pos`, and they are one pointer each in
+        // the closure (a `&Vec` is a pointer to the pointer)
+        let (pos, vel, rho, press) = (&f.pos[..n], &f.vel[..n], &f.rho[..n], &f.press[..n]);
         let zero = V::Real::ZERO;
         let init = || (zero, zero, usize::MAX);
         let (max_acc2, max_visc, argmax) = f.acc[..n]
@@ -145,22 +187,27 @@ where
                 let (xa, va, rho_a, p_a) = (pos[a], vel[a], rho[a], press[a]);
                 let c_a = eos.sound_speed(rho_a);
                 let inv_rho_a = V::Real::ONE / rho_a;
-                let mut acc = V::ZERO;
-                let mut cont = zero;
-                let mut diff = zero;
-                let mut vmax = zero;
-                let mut has_wall = false;
+                // the sums over the neighbours, threaded through the queries by value so that
+                // they stay in registers (`CellGrid::fold_neighbors`)
+                let mut sums = PairSums {
+                    acc: V::ZERO,
+                    cont: zero,
+                    diff: zero,
+                    vmax: zero,
+                    has_wall: false,
+                };
                 let ga = if D::NEEDS_PREPASS {
                     ddt_grad[a]
                 } else {
                     Default::default()
                 };
                 if B::PRESENT {
-                    wgrid.for_each_neighbor(xa, &walls_ro.pos, |k, r_ab, r2| {
-                        has_wall = true;
-                        let (vk, rho_k, p_k) = (walls_ro.vel[k], walls_ro.rho[k], walls_ro.press[k]);
+                    sums = wgrid.fold_neighbors(xa, wpos, sums, |mut s, k, r_ab, r2| {
+                        s.has_wall = true;
+                        let (vk, rho_k, p_k) = (wvel[k], wrho[k], wpress[k]);
                         // a wall particle the later mDBC variant switched off has no mass
-                        let m = m * walls_ro.weight[k];
+                        let w_k = wweight[k];
+                        let m = m * w_k;
                         let inv_rho_k = V::Real::ONE / rho_k;
                         let f_ab = kernel.grad_factor(r2.sqrt());
                         let grad = r_ab * f_ab;
@@ -168,12 +215,12 @@ where
                         let vr = v_ab.dot(r_ab);
                         let inv = V::Real::ONE / (r2 + eta2);
                         let vr_over = vr * inv;
-                        vmax = vmax.max(vr_over.abs());
-                        cont += m * vr * f_ab;
-                        acc -= grad * (m * (p_a + p_k) * inv_rho_a * inv_rho_k);
+                        s.vmax = larger(s.vmax, vr_over.abs());
+                        s.cont += m * vr * f_ab;
+                        s.acc -= grad * (m * (p_a + p_k) * inv_rho_a * inv_rho_k);
                         if Vi::ACTIVE {
                             let c_k = eos.sound_speed(rho_k);
-                            acc += visc.acceleration(&ViscPair {
+                            s.acc += visc.acceleration(&ViscPair {
                                 r_ab,
                                 v_ab,
                                 grad,
@@ -197,14 +244,15 @@ where
                                 c_a,
                                 c_b: eos.sound_speed(rho_k),
                             };
-                            diff += ddt.pair(&pair, &ga, &Default::default()) * (m * inv_rho_k);
+                            s.diff += ddt.pair_unscaled(&pair, &ga, &Default::default()) * (w_k * inv_rho_k);
                         }
+                        s
                     });
                 }
-                let ddt_on = D::ACTIVE && !(has_wall && near_wall == NearWall::SwitchOff);
-                fgrid.for_each_neighbor(xa, &pos[..n], |b, r_ab, r2| {
+                let ddt_on = D::ACTIVE && !(sums.has_wall && near_wall == NearWall::SwitchOff);
+                let sums = fgrid.fold_neighbors(xa, pos, sums, |mut s, b, r_ab, r2| {
                     if b == a {
-                        return;
+                        return s;
                     }
                     let (vb, rho_b, p_b) = (vel[b], rho[b], press[b]);
                     let inv_rho_b = V::Real::ONE / rho_b;
@@ -214,11 +262,11 @@ where
                     let vr = v_ab.dot(r_ab);
                     let inv = V::Real::ONE / (r2 + eta2);
                     let vr_over = vr * inv;
-                    vmax = vmax.max(vr_over.abs());
-                    cont += m * vr * f_ab;
-                    acc -= grad * (m * (p_a + p_b) * inv_rho_a * inv_rho_b);
+                    s.vmax = larger(s.vmax, vr_over.abs());
+                    s.cont += m * vr * f_ab;
+                    s.acc -= grad * (m * (p_a + p_b) * inv_rho_a * inv_rho_b);
                     if Vi::ACTIVE {
-                        acc += visc.acceleration(&ViscPair {
+                        s.acc += visc.acceleration(&ViscPair {
                             r_ab,
                             v_ab,
                             grad,
@@ -231,7 +279,9 @@ where
                             m_b: m,
                         });
                     }
-                    if ddt_on {
+                    // computed for every pair and dropped at the end where the near-wall policy
+                    // switches the term off: cheaper than a branch per pair
+                    if D::ACTIVE {
                         let gb = if D::NEEDS_PREPASS {
                             ddt_grad[b]
                         } else {
@@ -247,15 +297,22 @@ where
                             c_a,
                             c_b: eos.sound_speed(rho_b),
                         };
-                        diff += ddt.pair(&pair, &ga, &gb) * (m * inv_rho_b);
+                        s.diff += ddt.pair_unscaled(&pair, &ga, &gb) * inv_rho_b;
                     }
+                    s
                 });
+                let mut acc = sums.acc;
                 if G::ACTIVE {
                     acc += gravity;
                 }
                 *acc_a = acc;
-                *drho_a = cont + diff;
-                (acc.length_squared(), vmax, a)
+                // D_a = coefficient m sum_b pair_unscaled / rho_b (sph_ddt::DensityDiffusion)
+                *drho_a = if ddt_on {
+                    sums.cont + ddt_scale * sums.diff
+                } else {
+                    sums.cont
+                };
+                (acc.length_squared(), sums.vmax, a)
             })
             .reduce(init, |x, y| {
                 // the larger acceleration wins; ties go to the lower index, so the result is
@@ -306,11 +363,10 @@ fn wall_continuity<V: Vector, K: Kernel>(
         .with_min_len(MIN_CHUNK)
         .for_each(|(k, dr)| {
             let (xk, vk) = (wpos[k], wvel[k]);
-            let mut sum = V::Real::ZERO;
-            fgrid.for_each_neighbor(xk, &fluid.pos[..n], |b, r_kb, r2| {
+            let zero = V::Real::ZERO;
+            *dr = fgrid.fold_neighbors(xk, &fluid.pos[..n], zero, |sum, b, r_kb, r2| {
                 let f_kb = kernel.grad_factor(r2.sqrt());
-                sum += m * (vk - fluid.vel[b]).dot(r_kb) * f_kb;
+                sum + m * (vk - fluid.vel[b]).dot(r_kb) * f_kb
             });
-            *dr = sum;
         });
 }

@@ -29,14 +29,11 @@ pub(crate) fn pushes<V: Vector>(
         .with_min_len(MIN_CHUNK)
         .for_each(|(a, push)| {
             let (xa, va) = (pos[a], vel[a]);
-            let mut sum = V::ZERO;
-            let mut count = 0u32;
-            wgrid.for_each_neighbor(xa, &walls.pos, |k, _, _| {
-                if let Some(p) =
-                    no_penetration_push(dp, xa, va, walls.pos[k], walls.normal[k], walls.wall_vel[k])
-                {
-                    sum += p;
-                    count += 1;
+            let init = (V::ZERO, 0u32);
+            let (sum, count) = wgrid.fold_neighbors(xa, &walls.pos, init, |s, k, _, _| {
+                match no_penetration_push(dp, xa, va, walls.pos[k], walls.normal[k], walls.wall_vel[k]) {
+                    Some(p) => (s.0 + p, s.1 + 1),
+                    None => s,
                 }
             });
             *push = (count > 0).then(|| sum * (V::Real::ONE / V::Real::from_f64(count as f64)));
