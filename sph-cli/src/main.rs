@@ -52,6 +52,20 @@ enum Command {
     /// spacings on still water, the dam break and the wave flume; cost against error, Pareto
     /// plots, docs/tradeoff.md. Runs only what the CSVs in --out lack (about 3 h on 2 cores in all).
     Tradeoff(TradeoffArgs),
+    /// The wave flume's gauges window by window, from a run's probes.csv: each gauge's
+    /// first-harmonic height and mean level, each gauge pair's incident height and reflection
+    /// coefficient (Goda & Suzuki), the period at 6 m; markdown tables on stdout.
+    Waves {
+        /// The probes.csv of a run of the flume with gauges eta_2, eta_4 to eta_8
+        /// (cases/wave_flume2d_coarse.ron).
+        csv: PathBuf,
+        /// Window length (s); whole periods (2 s) keep the harmonics clean.
+        #[arg(long, default_value_t = 20.0)]
+        window: f64,
+        /// Start of the first window (s).
+        #[arg(long, default_value_t = 20.0)]
+        from: f64,
+    },
 }
 
 /// Arguments of `sph tradeoff`.
@@ -324,6 +338,20 @@ fn main() -> ExitCode {
             }
         }
         Command::Run(args) => run(args),
+        Command::Waves { csv, window, from } => {
+            use sph_cli::validate::wave_windows::{render, wave_windows};
+            let table = match sph_cli::output::series_csv::SeriesTable::read(&csv) {
+                Ok(t) => t,
+                Err(e) => return fail(&e.to_string()),
+            };
+            match wave_windows(&table, from, window) {
+                Ok(rows) => {
+                    print!("{}", render(&rows));
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(&format!("{}: {e}", csv.display())),
+            }
+        }
     }
 }
 

@@ -24,6 +24,7 @@ pub mod sloshing;
 pub mod standing_wave;
 pub mod taylor_green;
 pub mod wave_flume;
+pub mod wave_windows;
 
 pub use row::Row;
 
