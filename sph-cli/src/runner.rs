@@ -4,7 +4,7 @@
 use crate::checkpoint::{
     write_checkpoint, Checkpoint, Manifest, ProbeState, ResumeError, RunState, CHECKPOINT_FILE,
 };
-use crate::output::{check_length, OutputError, OutputWriter, ProbeWriter};
+use crate::output::{check_globals_header, check_length, OutputError, OutputWriter, ProbeWriter};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use sph_solver::case::ProbeSettings;
 use sph_solver::probe::probe_columns;
@@ -117,10 +117,9 @@ pub fn resume(setup: &Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Resul
     }
     // both CSV files must still hold their rows of the checkpoint before either is cut back
     let dir = &opts.out_dir;
-    check_length(
-        &dir.join(format!("{}_globals.csv", setup.case.name)),
-        checkpoint.run.globals_bytes,
-    )?;
+    let globals = dir.join(format!("{}_globals.csv", setup.case.name));
+    check_length(&globals, checkpoint.run.globals_bytes)?;
+    check_globals_header(&globals)?;
     if let Some(p) = &checkpoint.run.probes {
         check_length(&dir.join(ProbeWriter::FILE), p.bytes)?;
     }

@@ -251,8 +251,17 @@ fn a_damaged_or_missing_checkpoint_is_refused_naming_the_file() {
     std::fs::write(&ckpt, &flipped).unwrap();
     assert_refused(&b, &before, &[], name, "checksum");
     std::fs::write(&ckpt, &good).unwrap();
-    // the globals CSV cut since the checkpoint: refused before probes.csv is touched either
+    // the globals CSV with other columns (a run started by another build): refused, untouched
     let globals = b.join("tiny_globals.csv");
+    let text = String::from_utf8(before["tiny_globals.csv"].clone()).unwrap();
+    let renamed = text.replacen("kernel_sum_ratio", "kernel_sum_ratiX", 1);
+    assert_ne!(renamed, text, "the header has kernel_sum_ratio");
+    std::fs::write(&globals, &renamed).unwrap();
+    let mut other_columns = before.clone();
+    other_columns.insert("tiny_globals.csv".into(), renamed.into_bytes());
+    assert_refused(&b, &other_columns, &[], s(&globals), "other outputs");
+    std::fs::write(&globals, text).unwrap();
+    // the globals CSV cut since the checkpoint: refused before probes.csv is touched either
     std::fs::write(&globals, b"time\n").unwrap();
     let mut cut = before.clone();
     cut.insert("tiny_globals.csv".into(), b"time\n".to_vec());

@@ -54,6 +54,36 @@ pub struct Snapshot {
     pub kind: Vec<u8>,
     /// Stable ids.
     pub id: Vec<u32>,
+    /// Kernel-sum densities `sum_b m_b W_ab` over fluid and walls
+    /// ([`Solver::kernel_sum_densities`]).
+    pub kernel_sum: Vec<f64>,
+}
+
+impl Snapshot {
+    /// The median (the upper middle value for an even count) over the fluid particles of `rho~_a / rho_a`, the kernel-sum density over
+    /// the density the solver integrates ([`Solver::kernel_sum_densities`]); `None` without
+    /// fluid. Deep in the fluid the ratio keeps its starting value (near 1) unless the densities
+    /// drift from the particle arrangement (through the density diffusion term or the
+    /// integration); the median is over every fluid particle, so it sits a little below the
+    /// interior's value where a free surface cuts the support of a share of them (about the
+    /// 60th percentile of the interior in a flume 16 particles deep). A rise means the
+    /// particles pack closer than their densities say (the pressure too low for the packing,
+    /// a column that settles); a fall, the reverse.
+    pub fn kernel_sum_ratio(&self) -> Option<f64> {
+        let mut r: Vec<f64> = self
+            .kind
+            .iter()
+            .zip(self.kernel_sum.iter().zip(&self.rho))
+            .filter(|(k, _)| **k == KIND_FLUID)
+            .map(|(_, (s, rho))| s / rho)
+            .collect();
+        if r.is_empty() {
+            return None;
+        }
+        let mid = r.len() / 2;
+        let (_, m, _) = r.select_nth_unstable_by(mid, f64::total_cmp);
+        Some(*m)
+    }
 }
 
 impl<V, K, D, B, Vi, G> Solver<V, K, D, B, Vi, G>
@@ -112,6 +142,7 @@ where
             s.kind.push(KIND_FLUID);
             s.id.push(f.id[a]);
         }
+        s.kernel_sum = self.kernel_sum_densities();
         if B::PRESENT {
             for k in 0..w.len() {
                 s.pos.push(w.pos[k].to_xyz());

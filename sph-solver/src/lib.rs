@@ -41,6 +41,7 @@ mod eos;
 mod error;
 mod forces;
 mod integrate;
+mod kernel_sum_density;
 mod no_penetration;
 mod params;
 mod particles;

@@ -55,6 +55,7 @@ fn check_vtu(path: &Path) -> usize {
         "Pressure",
         "Kind",
         "Id",
+        "KernelSumDensity",
         "Points",
         "connectivity",
         "offsets",

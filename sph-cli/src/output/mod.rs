@@ -43,6 +43,48 @@ pub enum OutputError {
     Invalid(String),
 }
 
+/// The columns of `NAME_globals.csv`, in order.
+pub const GLOBALS_COLUMNS: [&str; 11] = [
+    "time",
+    "step",
+    "dt",
+    "kinetic_energy",
+    "total_mass",
+    "max_speed",
+    "front_x",
+    "active",
+    "excluded_domain",
+    "excluded_density",
+    "kernel_sum_ratio",
+];
+
+/// Checks that the globals CSV at `path` has this build's header, so that a resumed run appends
+/// rows with the columns the file already has (a run started by a build with other columns cannot
+/// be continued by this one; its files are left as they are).
+pub fn check_globals_header(path: &Path) -> Result<(), OutputError> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path).map_err(|source| OutputError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let mut first = String::new();
+    std::io::BufReader::new(file)
+        .read_line(&mut first)
+        .map_err(|source| OutputError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+    let want = GLOBALS_COLUMNS.join(",");
+    if first.trim_end() != want {
+        return Err(OutputError::Invalid(format!(
+            "{}: its columns are `{}`, this build writes `{want}`: the run was started by a              build with other outputs and cannot be continued by this one",
+            path.display(),
+            first.trim_end()
+        )));
+    }
+    Ok(())
+}
+
 /// Writes a run's outputs into one folder: `NAME_NNNN.vtu`, `NAME.pvd` (rewritten atomically after
 /// every output, so it always lists exactly the files written) and `NAME_globals.csv` (one row per
 /// output, flushed at once).
@@ -69,19 +111,7 @@ impl OutputWriter {
             let path = p.display().to_string();
             move |source| OutputError::Csv { path, source }
         };
-        csv.write_record([
-            "time",
-            "step",
-            "dt",
-            "kinetic_energy",
-            "total_mass",
-            "max_speed",
-            "front_x",
-            "active",
-            "excluded_domain",
-            "excluded_density",
-        ])
-        .map_err(cerr(&csv_path))?;
+        csv.write_record(GLOBALS_COLUMNS).map_err(cerr(&csv_path))?;
         csv.flush().map_err(io(&csv_path))?;
         Ok(Self {
             dir: dir.to_path_buf(),
@@ -192,6 +222,9 @@ impl OutputWriter {
                 d.active.to_string(),
                 d.excluded_domain.to_string(),
                 d.excluded_density.to_string(),
+                snapshot
+                    .kernel_sum_ratio()
+                    .map_or(String::new(), |r| format!("{r:.9e}")),
             ])
             .map_err(|source| OutputError::Csv {
                 path: cpath.clone(),

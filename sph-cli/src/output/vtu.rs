@@ -4,7 +4,9 @@ use sph_solver::Snapshot;
 use std::fmt::Write;
 
 /// Renders a snapshot as a VTK XML UnstructuredGrid with one vertex cell per particle and the
-/// point data `Velocity` (3 components), `Density`, `Pressure`, `Kind` (0 fluid, 1 wall) and `Id`.
+/// point data `Velocity` (3 components), `Density`, `Pressure`, `Kind` (0 fluid, 1 wall), `Id`
+/// and, where the snapshot has them for every particle, `KernelSumDensity` (`sum_b m_b W_ab`,
+/// [`sph_solver::Solver::kernel_sum_densities`]).
 pub fn render_vtu(s: &Snapshot) -> String {
     let n = s.pos.len();
     let mut out = String::with_capacity(n * 160 + 1024);
@@ -28,6 +30,14 @@ pub fn render_vtu(s: &Snapshot) -> String {
     );
     scalar_array(&mut out, "Kind", "UInt8", s.kind.iter().map(|x| x.to_string()));
     scalar_array(&mut out, "Id", "UInt32", s.id.iter().map(|x| x.to_string()));
+    if s.kernel_sum.len() == n {
+        scalar_array(
+            &mut out,
+            "KernelSumDensity",
+            "Float64",
+            s.kernel_sum.iter().map(|x| format!("{x:.9e}")),
+        );
+    }
     out.push_str("      </PointData>\n");
     out.push_str("      <Points>\n");
     vector_array(&mut out, "Points", &s.pos);
