@@ -9,6 +9,7 @@
 //! writes only its own entries, so the result does not depend on the number of threads.
 
 use crate::body_force::BodyForce;
+use crate::neighbour_list::initial_stride;
 use crate::particles::{FluidParticles, WallParticles};
 use crate::solver::{EvalStats, Solver};
 use crate::viscosity::{ViscPair, Viscosity};
@@ -121,37 +122,55 @@ where
         let wgrid = &self.wall_grid;
         let ddt = self.ddt;
 
-        // diffusion pre-pass (renormalised gradients), only for the schemes that need one
+        // diffusion pre-pass (renormalised gradients), only for the schemes that need one; it
+        // records each particle's fluid neighbours for the force loop (`neighbour_list.rs`),
+        // and runs again with a larger stride where a particle had more than the list held
         if D::NEEDS_PREPASS {
             self.ddt_gradient.resize(fluid.len(), Default::default());
-            self.ddt_gradient[..n]
-                .par_iter_mut()
-                .enumerate()
-                .with_min_len(MIN_CHUNK)
-                .for_each(|(a, g)| {
-                    let xa = fluid.pos[a];
-                    let rho_a = fluid.rho[a];
-                    let init = D::Accumulator::default();
-                    let acc = fgrid.fold_neighbors(xa, &fluid.pos[..n], init, |mut acc, b, r_ab, r2| {
-                        if b != a {
-                            let rho_b = fluid.rho[b];
-                            let inv_r2_eta2 = V::Real::ONE / (r2 + eta2);
-                            let pair = DdtPair {
-                                r_ab,
-                                r2,
-                                inv_r2_eta2,
-                                f_ab: kernel.grad_factor(r2.sqrt()),
-                                rho_a,
-                                rho_b,
-                                c_a: eos.sound_speed(rho_a),
-                                c_b: eos.sound_speed(rho_b),
-                            };
-                            ddt.prepass_pair(&mut acc, &pair, m / rho_b);
-                        }
-                        acc
-                    });
-                    *g = ddt.prepass_finish(acc);
-                });
+            let support_over_dp = (kernel.support() / self.params.dp).to_f64();
+            self.neighbours
+                .prepare(n, initial_stride(V::DIM, support_over_dp));
+            loop {
+                let most = self.ddt_gradient[..n]
+                    .par_iter_mut()
+                    .zip(self.neighbours.slots(n))
+                    .enumerate()
+                    .with_min_len(MIN_CHUNK)
+                    .map(|(a, (g, mut slot))| {
+                        let xa = fluid.pos[a];
+                        let rho_a = fluid.rho[a];
+                        let init = (D::Accumulator::default(), 0usize);
+                        let (acc, seen) =
+                            fgrid.fold_neighbors(xa, &fluid.pos[..n], init, |(mut acc, k), b, r_ab, r2| {
+                                if b == a {
+                                    return (acc, k);
+                                }
+                                slot.record(k, b, r_ab);
+                                let rho_b = fluid.rho[b];
+                                let inv_r2_eta2 = V::Real::ONE / (r2 + eta2);
+                                let pair = DdtPair {
+                                    r_ab,
+                                    r2,
+                                    inv_r2_eta2,
+                                    f_ab: kernel.grad_factor(r2.sqrt()),
+                                    rho_a,
+                                    rho_b,
+                                    c_a: eos.sound_speed(rho_a),
+                                    c_b: eos.sound_speed(rho_b),
+                                };
+                                ddt.prepass_pair(&mut acc, &pair, m / rho_b);
+                                (acc, k + 1)
+                            });
+                        *g = ddt.prepass_finish(acc);
+                        slot.finish(seen)
+                    })
+                    .max()
+                    .unwrap_or(0);
+                if most <= self.neighbours.stride() {
+                    break;
+                }
+                self.neighbours.grow(n, most);
+            }
         }
         let ddt_grad: &[D::Gradient] = if D::NEEDS_PREPASS {
             &self.ddt_gradient[..n]
@@ -171,6 +190,7 @@ where
         let visc = self.viscosity;
         let near_wall = ddt.near_wall();
         let ddt_scale = ddt.coefficient() * m;
+        let neighbours = &self.neighbours;
         let f = &mut self.fluid;
         // slices of the active fluid, all of length n: the pair loop indexes them with the
         // neighbour's index, which the query takes from `pos`, and they are one pointer each in
@@ -250,7 +270,7 @@ where
                     });
                 }
                 let ddt_on = D::ACTIVE && !(sums.has_wall && near_wall == NearWall::SwitchOff);
-                let sums = fgrid.fold_neighbors(xa, pos, sums, |mut s, b, r_ab, r2| {
+                let pair = |mut s: PairSums<V>, b: usize, r_ab: V, r2: V::Real| {
                     if b == a {
                         return s;
                     }
@@ -300,7 +320,15 @@ where
                         s.diff += ddt.pair_unscaled(&pair, &ga, &gb) * inv_rho_b;
                     }
                     s
-                });
+                };
+                // the pre-pass's list holds this query's pairs, offsets and order
+                let sums = if D::NEEDS_PREPASS {
+                    neighbours.neighbours(a).iter().fold(sums, |s, &(b, r_ab)| {
+                        pair(s, b as usize, r_ab, r_ab.length_squared())
+                    })
+                } else {
+                    fgrid.fold_neighbors(xa, pos, sums, pair)
+                };
                 let mut acc = sums.acc;
                 if G::ACTIVE {
                     acc += gravity;

@@ -42,6 +42,7 @@ mod error;
 mod forces;
 mod integrate;
 mod kernel_sum_density;
+mod neighbour_list;
 mod no_penetration;
 mod params;
 mod particles;

@@ -4,6 +4,7 @@
 use crate::body_force::BodyForce;
 use crate::eos::Tait;
 use crate::error::SolverError;
+use crate::neighbour_list::NeighbourList;
 use crate::params::Params;
 use crate::particles::{FluidParticles, WallParticles};
 use crate::viscosity::Viscosity;
@@ -61,6 +62,8 @@ where
     pub(crate) fluid_grid: CellGrid<V>,
     pub(crate) wall_grid: CellGrid<V>,
     pub(crate) ddt_gradient: Vec<D::Gradient>,
+    /// The fluid neighbours the pre-pass records for the force loop (schemes with a pre-pass).
+    pub(crate) neighbours: NeighbourList<V>,
     pub(crate) scratch: Scratch<V>,
     pub(crate) time: f64,
     pub(crate) step: u64,
@@ -128,6 +131,7 @@ where
             } else {
                 Vec::new()
             },
+            neighbours: NeighbourList::default(),
             scratch: Scratch::default(),
             time: 0.0,
             step: 0,
