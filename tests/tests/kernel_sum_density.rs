@@ -88,7 +88,7 @@ fn kernel_sum_is_the_brute_force_sum_over_fluid_and_walls() {
 
 #[test]
 fn without_diffusion_the_kernel_sum_follows_the_continuity_density() {
-    // 0.3 s of the collapse (about 1900 steps): the front runs out along the floor, every
+    // 0.3 s of the collapse: the front runs out along the floor, every
     // particle has moved and its density changed. Measured: without diffusion the largest change
     // of rho~_a - rho_a over the fluid is 2.2e-5 rho0 (the symplectic scheme's error over the
     // run); with Molteni delta = 0.1 it is 4.6e-2 rho0 (the term's known pull at the free

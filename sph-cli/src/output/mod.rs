@@ -77,7 +77,7 @@ pub fn check_globals_header(path: &Path) -> Result<(), OutputError> {
     let want = GLOBALS_COLUMNS.join(",");
     if first.trim_end() != want {
         return Err(OutputError::Invalid(format!(
-            "{}: its columns are `{}`, this build writes `{want}`: the run was started by a              build with other outputs and cannot be continued by this one",
+            "{}: its columns are `{}`, this build writes `{want}`: the run was started by a build with other outputs and cannot be continued by this one",
             path.display(),
             first.trim_end()
         )));
