@@ -13,9 +13,11 @@ use sph_kernels::{Real, Vector};
 ///
 /// `rho^H_ab` is evaluated by its Taylor series to second order in `x = k z_ab`, `k = rho0 g / B`,
 /// `m = 1/gamma`: `rho^H_ab = rho0 (m x + m (m-1)/2 x^2) = z_ab (a1 + a2 z_ab)`, two constants
-/// folded once, so a pair pays one multiply-add and one multiply for it (the series to fourth
-/// order with a `powf` fallback, used before 2026-12-17, cost 28 instructions a pair, more than
-/// the rest of the term). The remainder is `rho0 m (m-1)(m-2)/6 x^3 (1 + xi)^(m-3)` for some
+/// folded once. Its first-order part `a1 z_ab = a1 z_a - a1 z_b` is added to each particle's
+/// density once per evaluation ([`DensityDiffusion::diffused_density`], `rho' = rho + a1 z`),
+/// so a pair pays only `a2 z_ab^2` on top of Molteni's term (the series to fourth order with a
+/// `powf` fallback, used before 2026-12-17, cost 28 instructions a pair, more than the rest of
+/// the term). The remainder is `rho0 m (m-1)(m-2)/6 x^3 (1 + xi)^(m-3)` for some
 /// `xi` between 0 and `x`: at most `0.038 rho0 |x|^3 (1 - |x|)^(m-3)`, `0.27 x^2` of the leading
 /// term `rho0 m x`, with `|x| <= 2 k h = 2 gamma g h / c0^2` inside the kernel support
 /// (`4.9e-4` for the coarse dam break, `h = 0.028 m`, `c0 = 88.6 m/s`; `0.014` for
@@ -73,16 +75,26 @@ impl<R: Real> Fourtakas<R> {
 
 impl<V: Vector> DensityDiffusion<V> for Fourtakas<V::Real> {
     const NAME: &'static str = "Fourtakas";
+    const SHIFTS_DENSITY: bool = true;
     type Gradient = ();
     type Accumulator = ();
     #[inline(always)]
     fn coefficient(&self) -> V::Real {
         self.coef
     }
+    /// `rho + a1 z`: the first-order part of `rho^H_ab = z_ab (a1 + a2 z_ab)` is
+    /// `a1 (z_a - z_b)`, so it joins each particle's density once, and the pair adds only
+    /// `a2 z_ab^2` ([`Fourtakas::hydrostatic_difference`] is the sum of the two).
+    #[inline(always)]
+    fn diffused_density(&self, rho: V::Real, z: V::Real) -> V::Real {
+        rho + self.a1 * z
+    }
+    /// `(rho'_a - rho'_b + a2 z_ab^2) F_ab r^2 / (r^2 + eta^2)` with the shifted densities
+    /// `rho' = rho + a1 z` ([`DensityDiffusion::diffused_density`]).
     #[inline(always)]
     fn pair_unscaled(&self, p: &DdtPair<V>, _: &(), _: &()) -> V::Real {
-        let rho_h = self.hydrostatic_difference(p.r_ab.vertical());
-        (p.rho_a - p.rho_b + rho_h) * p.f_ab * p.r2 * p.inv_r2_eta2
+        let z = p.r_ab.vertical();
+        (p.rho_a - p.rho_b + self.a2 * (z * z)) * p.f_ab * p.r2 * p.inv_r2_eta2
     }
     fn near_wall(&self) -> NearWall {
         self.near_wall

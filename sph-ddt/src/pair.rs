@@ -15,9 +15,11 @@ pub struct DdtPair<V: Vector> {
     pub inv_r2_eta2: V::Real,
     /// The kernel gradient factor `F_ab`.
     pub f_ab: V::Real,
-    /// Density of `a`.
+    /// Density of `a` as the scheme diffuses it,
+    /// [`DensityDiffusion::diffused_density`](crate::DensityDiffusion::diffused_density)`(rho_a, z_a)`:
+    /// the density itself for every scheme but Fourtakas's.
     pub rho_a: V::Real,
-    /// Density of `b`.
+    /// Density of `b` as the scheme diffuses it (as `rho_a`).
     pub rho_b: V::Real,
     /// Sound speed of `a`, `c(rho_a)` (Ferrari's flux uses `max(c_a, c_b)`).
     pub c_a: V::Real,

@@ -24,10 +24,24 @@ pub trait DensityDiffusion<V: Vector>: Copy + Send + Sync + Debug + 'static {
     const ACTIVE: bool = true;
     /// True when the scheme needs the per-particle pre-pass.
     const NEEDS_PREPASS: bool = false;
+    /// True when the scheme diffuses a shifted density, [`DensityDiffusion::diffused_density`]
+    /// (Fourtakas): the solver then computes it once per particle and evaluation and passes it
+    /// in [`DdtPair::rho_a`] and [`DdtPair::rho_b`]; for every other scheme those are the
+    /// densities themselves and the extra array is compiled out.
+    const SHIFTS_DENSITY: bool = false;
     /// Per-particle result of the pre-pass (`()` for schemes without one).
     type Gradient: Copy + Send + Sync + Default + Debug;
     /// Accumulator of the pre-pass over the neighbours of one particle.
     type Accumulator: Copy + Default;
+
+    /// The density the pair term takes for a particle of density `rho` at height `z` (its last
+    /// coordinate): `rho` itself unless [`DensityDiffusion::SHIFTS_DENSITY`]. A term
+    /// `s(z_a) - s(z_b)` that a scheme adds to `rho_a - rho_b` costs one addition per particle
+    /// this way instead of its arithmetic per pair.
+    #[inline(always)]
+    fn diffused_density(&self, rho: V::Real, _z: V::Real) -> V::Real {
+        rho
+    }
 
     /// One neighbour's contribution to the pre-pass of `a` (`V_b` is the neighbour's volume).
     #[inline(always)]

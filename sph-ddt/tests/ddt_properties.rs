@@ -227,8 +227,15 @@ impl<V: TestVector> Cloud<V> {
         self.rho.iter().map(|r| self.mass() / r).collect()
     }
 
-    /// The pair `(a, b)` as the solver would build it.
-    fn pair(&self, a: usize, b: usize, kernel: &KernelFn<WendlandC2, V>) -> DdtPair<V> {
+    /// The pair `(a, b)` as the solver builds it for `scheme`: the densities as the scheme
+    /// diffuses them (`DensityDiffusion::diffused_density`, Fourtakas's height shift).
+    fn pair<D: DensityDiffusion<V>>(
+        &self,
+        scheme: &D,
+        a: usize,
+        b: usize,
+        kernel: &KernelFn<WendlandC2, V>,
+    ) -> DdtPair<V> {
         let r_ab = self.pos[a] - self.pos[b];
         let r2 = r_ab.length_squared();
         let c = |rho: f64| self.c0() * (rho / RHO0).powi(3);
@@ -237,8 +244,8 @@ impl<V: TestVector> Cloud<V> {
             r2,
             inv_r2_eta2: 1.0 / (r2 + 0.01 * self.h * self.h),
             f_ab: kernel.grad_factor(r2.sqrt()),
-            rho_a: self.rho[a],
-            rho_b: self.rho[b],
+            rho_a: scheme.diffused_density(self.rho[a], self.pos[a].vertical()),
+            rho_b: scheme.diffused_density(self.rho[b], self.pos[b].vertical()),
             c_a: c(self.rho[a]),
             c_b: c(self.rho[b]),
         }
@@ -298,7 +305,7 @@ fn run<V: TestVector, D: DensityDiffusion<V>>(scheme: D, cloud: &Cloud<V>) -> (V
             .map(|a| {
                 let mut acc = D::Accumulator::default();
                 for &b in &cloud.nb[a] {
-                    scheme.prepass_pair(&mut acc, &cloud.pair(a, b, &kernel), vol[b]);
+                    scheme.prepass_pair(&mut acc, &cloud.pair(&scheme, a, b, &kernel), vol[b]);
                 }
                 scheme.prepass_finish(acc)
             })
@@ -310,7 +317,7 @@ fn run<V: TestVector, D: DensityDiffusion<V>>(scheme: D, cloud: &Cloud<V>) -> (V
     let mut scale = vec![0.0; n];
     for a in 0..n {
         for &b in &cloud.nb[a] {
-            let term = scheme.pair(&cloud.pair(a, b, &kernel), &grads[a], &grads[b]) * vol[b];
+            let term = scheme.pair(&cloud.pair(&scheme, a, b, &kernel), &grads[a], &grads[b]) * vol[b];
             d[a] += term;
             scale[a] += term.abs();
         }
@@ -451,7 +458,7 @@ fn conservation<V: TestVector>(cloud: &Cloud<V>) -> Result<(), TestCaseError> {
     let (mut even, mut even_published, mut second_order) = (0.0, 0.0, 0.0);
     for a in 0..cloud.pos.len() {
         for &bb in &cloud.nb[a] {
-            let p = cloud.pair(a, bb, &kernel);
+            let p = cloud.pair(&f, a, bb, &kernel);
             let p_ab = 2.0 * DELTA * h * c0 * p.f_ab * p.r2 * p.inv_r2_eta2 * vol[a] * vol[bb];
             let z = p.r_ab.vertical();
             even += p_ab * 0.5 * (f.hydrostatic_difference(z) + f.hydrostatic_difference(-z));
@@ -809,7 +816,7 @@ fn hydrostatic<V: TestVector>(n: &[usize], hdp: f64) -> f64 {
         let bound: f64 = cloud.nb[a]
             .iter()
             .map(|&b| {
-                let p = cloud.pair(a, b, &kernel);
+                let p = cloud.pair(&fourtakas_scheme, a, b, &kernel);
                 (coef * p.f_ab * p.r2 * p.inv_r2_eta2 * vol[b]).abs()
                     * series_remainder_bound(k * p.r_ab.vertical())
             })
@@ -873,7 +880,7 @@ fn hydrostatic<V: TestVector>(n: &[usize], hdp: f64) -> f64 {
         .map(|&a| {
             let mut acc = GradientSums::<V>::default();
             for &b in &cloud.nb[a] {
-                scheme.prepass_pair(&mut acc, &cloud.pair(a, b, &kernel), vol[b]);
+                scheme.prepass_pair(&mut acc, &cloud.pair(&scheme, a, b, &kernel), vol[b]);
             }
             V::mat_det(acc.m).abs() >= min_renormalisation_det(V::DIM)
         })

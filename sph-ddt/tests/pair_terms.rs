@@ -29,6 +29,23 @@ fn pair(r_ab: DVec2, h: f64, rho_a: f64, rho_b: f64) -> DdtPair<DVec2> {
     }
 }
 
+/// [`pair`] as the solver builds it for `d`, with `b` at height `z_b` (and `a` at
+/// `z_b + r_ab.y`): the densities as `d` diffuses them (Fourtakas shifts them by `a1 z`).
+fn pair_for<D: DensityDiffusion<DVec2>>(
+    d: &D,
+    r_ab: DVec2,
+    h: f64,
+    rho_a: f64,
+    rho_b: f64,
+    z_b: f64,
+) -> DdtPair<DVec2> {
+    DdtPair {
+        rho_a: d.diffused_density(rho_a, z_b + r_ab.y),
+        rho_b: d.diffused_density(rho_b, z_b),
+        ..pair(r_ab, h, rho_a, rho_b)
+    }
+}
+
 fn eval<D: DensityDiffusion<DVec2, Gradient = ()>>(d: &D, p: &DdtPair<DVec2>) -> f64 {
     d.pair(p, &(), &())
 }
@@ -89,9 +106,10 @@ fn fourtakas_cancels_the_hydrostatic_difference() {
             DVec2::new(0.006, 0.012),
             DVec2::new(-0.01, -0.009),
         ] {
-            // a above b by r.y: depth of a = depth - r.y
+            // a above b by r.y: depth of a = depth - r.y (the surface at z = 0)
             let p = pair(r, h, rho(depth - r.y), rho(depth));
-            let (vm, vf) = (eval(&m, &p), eval(&f, &p));
+            let pf = pair_for(&f, r, h, rho(depth - r.y), rho(depth), -depth);
+            let (vm, vf) = (eval(&m, &p), eval(&f, &pf));
             let ratio = vf / vm;
             let expected = -(1.0 - 1.0 / GAMMA) * k * (depth - r.y);
             // the next order of the expansion is (k d)^2 relative; k d < 0.02 here, so 5 %

@@ -41,12 +41,14 @@ impl<V: Vector> FluidSampler<V> for FluidNeighbourhood<'_, V> {
     }
 }
 
-/// The sums of one fluid particle's force loop over its neighbours.
+/// The sums of one fluid particle's force loop over its neighbours, each without the particle
+/// mass `m`, which multiplies it once at the end (one multiplication a particle instead of
+/// three a pair, and one value fewer held through the pair loop).
 #[derive(Clone, Copy)]
 struct PairSums<V: Vector> {
-    /// `dv_a/dt` without gravity.
+    /// `dv_a/dt` without gravity, over `m`.
     acc: V,
-    /// The continuity sum.
+    /// The continuity sum over `m`.
     cont: V::Real,
     /// The diffusion sum without the scheme's coefficient and the mass.
     diff: V::Real,
@@ -117,10 +119,26 @@ where
             crate::update::pressures::<V>(&mut w.press, &w.rho, eos);
         }
 
+        let ddt = self.ddt;
+        // the densities the diffusion term takes, once per particle (Fourtakas's first-order
+        // hydrostatic shift); the other schemes take the densities themselves
+        if D::SHIFTS_DENSITY {
+            let fluid = &self.fluid;
+            self.ddt_rho.resize(fluid.len(), V::Real::ZERO);
+            self.ddt_rho[..n]
+                .par_iter_mut()
+                .zip(fluid.rho[..n].par_iter().zip(fluid.pos[..n].par_iter()))
+                .with_min_len(MIN_CHUNK)
+                .for_each(|(d, (&rho, x))| *d = ddt.diffused_density(rho, x.vertical()));
+        }
+        let ddt_rho: &[V::Real] = if D::SHIFTS_DENSITY {
+            &self.ddt_rho[..n]
+        } else {
+            &[]
+        };
         let fluid = &self.fluid;
         let fgrid = &self.fluid_grid;
         let wgrid = &self.wall_grid;
-        let ddt = self.ddt;
 
         // diffusion pre-pass (renormalised gradients), only for the schemes that need one; it
         // records each particle's fluid neighbours for the force loop (`neighbour_list.rs`),
@@ -139,6 +157,7 @@ where
                     .map(|(a, (g, mut slot))| {
                         let xa = fluid.pos[a];
                         let rho_a = fluid.rho[a];
+                        let rho_ddt_a = if D::SHIFTS_DENSITY { ddt_rho[a] } else { rho_a };
                         let init = (D::Accumulator::default(), 0usize);
                         let (acc, seen) =
                             fgrid.fold_neighbors(xa, &fluid.pos[..n], init, |(mut acc, k), b, r_ab, r2| {
@@ -153,8 +172,8 @@ where
                                     r2,
                                     inv_r2_eta2,
                                     f_ab: kernel.grad_factor(r2.sqrt()),
-                                    rho_a,
-                                    rho_b,
+                                    rho_a: rho_ddt_a,
+                                    rho_b: if D::SHIFTS_DENSITY { ddt_rho[b] } else { rho_b },
                                     c_a: eos.sound_speed(rho_a),
                                     c_b: eos.sound_speed(rho_b),
                                 };
@@ -196,6 +215,11 @@ where
         // neighbour's index, which the query takes from `pos`, and they are one pointer each in
         // the closure (a `&Vec` is a pointer to the pointer)
         let (pos, vel, rho, press) = (&f.pos[..n], &f.vel[..n], &f.rho[..n], &f.press[..n]);
+        let ddt_rho: &[V::Real] = if D::SHIFTS_DENSITY {
+            &self.ddt_rho[..n]
+        } else {
+            &[]
+        };
         let zero = V::Real::ZERO;
         let init = || (zero, zero, usize::MAX);
         let (max_acc2, max_visc, argmax) = f.acc[..n]
@@ -205,6 +229,7 @@ where
             .with_min_len(MIN_CHUNK)
             .map(|(a, (acc_a, drho_a))| {
                 let (xa, va, rho_a, p_a) = (pos[a], vel[a], rho[a], press[a]);
+                let rho_ddt_a = if D::SHIFTS_DENSITY { ddt_rho[a] } else { rho_a };
                 let c_a = eos.sound_speed(rho_a);
                 let inv_rho_a = V::Real::ONE / rho_a;
                 // the sums over the neighbours, threaded through the queries by value so that
@@ -225,9 +250,10 @@ where
                     sums = wgrid.fold_neighbors(xa, wpos, sums, |mut s, k, r_ab, r2| {
                         s.has_wall = true;
                         let (vk, rho_k, p_k) = (wvel[k], wrho[k], wpress[k]);
-                        // a wall particle the later mDBC variant switched off has no mass
+                        // a wall particle the later mDBC variant switched off has no mass;
+                        // its mass over the fluid's, `w_k`, stands for the mass in the sums,
+                        // which are multiplied by `m` once at the end
                         let w_k = wweight[k];
-                        let m = m * w_k;
                         let inv_rho_k = V::Real::ONE / rho_k;
                         let f_ab = kernel.grad_factor(r2.sqrt());
                         let grad = r_ab * f_ab;
@@ -236,8 +262,8 @@ where
                         let inv = V::Real::ONE / (r2 + eta2);
                         let vr_over = vr * inv;
                         s.vmax = larger(s.vmax, vr_over.abs());
-                        s.cont += m * vr * f_ab;
-                        s.acc -= grad * (m * (p_a + p_k) * inv_rho_a * inv_rho_k);
+                        s.cont += w_k * vr * f_ab;
+                        s.acc -= grad * (w_k * (p_a + p_k) * inv_rho_a * inv_rho_k);
                         if Vi::ACTIVE {
                             let c_k = eos.sound_speed(rho_k);
                             s.acc += visc.acceleration(&ViscPair {
@@ -250,7 +276,7 @@ where
                                 rho_b: rho_k,
                                 c_a,
                                 c_b: c_k,
-                                m_b: m,
+                                m_b: w_k,
                             });
                         }
                         if D::ACTIVE && near_wall == NearWall::AllPairs {
@@ -259,8 +285,8 @@ where
                                 r2,
                                 inv_r2_eta2: inv,
                                 f_ab,
-                                rho_a,
-                                rho_b: rho_k,
+                                rho_a: rho_ddt_a,
+                                rho_b: ddt.diffused_density(rho_k, wpos[k].vertical()),
                                 c_a,
                                 c_b: eos.sound_speed(rho_k),
                             };
@@ -283,8 +309,8 @@ where
                     let inv = V::Real::ONE / (r2 + eta2);
                     let vr_over = vr * inv;
                     s.vmax = larger(s.vmax, vr_over.abs());
-                    s.cont += m * vr * f_ab;
-                    s.acc -= grad * (m * (p_a + p_b) * inv_rho_a * inv_rho_b);
+                    s.cont += vr * f_ab;
+                    s.acc -= grad * ((p_a + p_b) * inv_rho_a * inv_rho_b);
                     if Vi::ACTIVE {
                         s.acc += visc.acceleration(&ViscPair {
                             r_ab,
@@ -296,7 +322,7 @@ where
                             rho_b,
                             c_a,
                             c_b: eos.sound_speed(rho_b),
-                            m_b: m,
+                            m_b: V::Real::ONE,
                         });
                     }
                     // computed for every pair and dropped at the end where the near-wall policy
@@ -312,8 +338,8 @@ where
                             r2,
                             inv_r2_eta2: inv,
                             f_ab,
-                            rho_a,
-                            rho_b,
+                            rho_a: rho_ddt_a,
+                            rho_b: if D::SHIFTS_DENSITY { ddt_rho[b] } else { rho_b },
                             c_a,
                             c_b: eos.sound_speed(rho_b),
                         };
@@ -329,16 +355,16 @@ where
                 } else {
                     fgrid.fold_neighbors(xa, pos, sums, pair)
                 };
-                let mut acc = sums.acc;
+                let mut acc = sums.acc * m;
                 if G::ACTIVE {
                     acc += gravity;
                 }
                 *acc_a = acc;
                 // D_a = coefficient m sum_b pair_unscaled / rho_b (sph_ddt::DensityDiffusion)
                 *drho_a = if ddt_on {
-                    sums.cont + ddt_scale * sums.diff
+                    m * sums.cont + ddt_scale * sums.diff
                 } else {
-                    sums.cont
+                    m * sums.cont
                 };
                 (acc.length_squared(), sums.vmax, a)
             })

@@ -62,6 +62,9 @@ where
     pub(crate) fluid_grid: CellGrid<V>,
     pub(crate) wall_grid: CellGrid<V>,
     pub(crate) ddt_gradient: Vec<D::Gradient>,
+    /// The fluid densities as the diffusion term takes them
+    /// (`DensityDiffusion::diffused_density`), for the schemes that shift them only.
+    pub(crate) ddt_rho: Vec<V::Real>,
     /// The fluid neighbours the pre-pass records for the force loop (schemes with a pre-pass).
     pub(crate) neighbours: NeighbourList<V>,
     pub(crate) scratch: Scratch<V>,
@@ -128,6 +131,11 @@ where
             wall_grid: CellGrid::new(cell),
             ddt_gradient: if D::NEEDS_PREPASS {
                 vec![Default::default(); n]
+            } else {
+                Vec::new()
+            },
+            ddt_rho: if D::SHIFTS_DENSITY {
+                vec![V::Real::ZERO; n]
             } else {
                 Vec::new()
             },

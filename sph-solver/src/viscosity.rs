@@ -24,7 +24,9 @@ pub struct ViscPair<V: Vector> {
     pub c_a: V::Real,
     /// Sound speed of b.
     pub c_b: V::Real,
-    /// Mass of `b`.
+    /// Mass of `b`, or that mass over a factor the caller multiplies the result by afterwards
+    /// (the acceleration is linear in it): the force loop passes `m_b / m`, 1 for a fluid
+    /// neighbour, and multiplies each particle's sum by `m` once.
     pub m_b: V::Real,
 }
 

@@ -685,6 +685,24 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
     };
     let (mut domain_min, mut domain_max) = (domain_min, domain_max);
     check_periodic(&ck, &case.periodic, &parts, dim, dp, h)?;
+    // Fourtakas's hydrostatic correction shifts each density by its height
+    // (`sph_ddt::DensityDiffusion::diffused_density`), which a column wrapping on itself has no
+    // single value of
+    if matches!(case.ddt.scheme, DdtScheme::Fourtakas | DdtScheme::FourtakasFull)
+        && case.ddt.delta() != 0.0
+        && gravity[dim - 1] != 0.0
+    {
+        if let Some(i) = case.periodic.iter().position(|p| p.axis == dim - 1) {
+            return Err(ck.fail(
+                &format!("periodic[{i}].axis"),
+                format!(
+                    "the vertical axis {} cannot be periodic with {:?} diffusion and vertical gravity: its hydrostatic correction needs a column with a bottom and a top (use Molteni, Antuono or Green, or no vertical gravity)",
+                    dim - 1,
+                    case.ddt.scheme
+                ),
+            ));
+        }
+    }
     for p in &case.periodic {
         domain_min[p.axis] = p.min;
         domain_max[p.axis] = p.max;

@@ -121,3 +121,31 @@ fn bad_vortices_are_named() {
         assert!(reason.contains(why), "{fluid}: {reason}");
     }
 }
+
+/// Fourtakas shifts each density by its height, which has no single value on a vertical axis
+/// that wraps: with vertical gravity the case is refused, naming the axis; without gravity, or
+/// with another scheme, or with the term off, it is accepted.
+#[test]
+fn fourtakas_refuses_a_periodic_vertical_axis_under_gravity() {
+    let with = |gravity: &str, ddt: &str| {
+        case_with(BOTH, SQUARE)
+            .replace("gravity: [0.0, 0.0]", &format!("gravity: {gravity}"))
+            .replace("viscosity:", &format!("ddt: {ddt},\n    viscosity:"))
+    };
+    for scheme in ["Fourtakas", "FourtakasFull"] {
+        let (field, reason) = error_of(&with("[0.0, -9.81]", &format!("(scheme: {scheme})")));
+        assert_eq!(field, "periodic[1].axis");
+        assert!(reason.contains("bottom and a top"), "{reason}");
+        assert!(reason.contains(scheme), "{reason}");
+    }
+    for (gravity, ddt) in [
+        ("[0.0, 0.0]", "(scheme: Fourtakas)"),
+        ("[0.0, -9.81]", "(scheme: Molteni)"),
+        ("[0.0, -9.81]", "(scheme: Fourtakas, delta: 0.0)"),
+    ] {
+        let src = with(gravity, ddt);
+        if let Err(e) = parse_case(&src, "p.ron", "p") {
+            panic!("refused with gravity {gravity} and {ddt}: {e}");
+        }
+    }
+}
