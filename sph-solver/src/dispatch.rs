@@ -142,6 +142,19 @@ fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup) -> Result<Box<dyn Simul
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
             with_walls::<V, K, _>(s, Molteni::new(delta, s.h, s.c0, policy))
         }
+        // each density is shifted by its height (`DensityDiffusion::diffused_density`), which
+        // a periodic vertical axis has no single value of; the case check refuses this with the
+        // field named, and a setup built by hand is refused here
+        DdtScheme::Fourtakas | DdtScheme::FourtakasFull
+            if s.case.periodic.iter().any(|p| p.axis == s.dim - 1) =>
+        {
+            Err(SolverError::Setup {
+                reason: format!(
+                    "{:?} diffusion with vertical gravity needs a vertical axis that is not periodic",
+                    d.scheme
+                ),
+            })
+        }
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
             s,
             Fourtakas::new(delta, s.h, s.c0, s.case.rho0, s.g_down(), s.b, GAMMA, policy),

@@ -124,7 +124,8 @@ fn bad_vortices_are_named() {
 
 /// Fourtakas shifts each density by its height, which has no single value on a vertical axis
 /// that wraps: with vertical gravity the case is refused, naming the axis; without gravity, or
-/// with another scheme, or with the term off, it is accepted.
+/// with another scheme, or with the term off, it is accepted; a setup changed to Fourtakas after
+/// the check is refused by `build_simulation`.
 #[test]
 fn fourtakas_refuses_a_periodic_vertical_axis_under_gravity() {
     let with = |gravity: &str, ddt: &str| {
@@ -147,5 +148,13 @@ fn fourtakas_refuses_a_periodic_vertical_axis_under_gravity() {
         if let Err(e) = parse_case(&src, "p.ron", "p") {
             panic!("refused with gravity {gravity} and {ddt}: {e}");
         }
+    }
+    // a setup changed by hand after the check is refused by the solver, not run
+    let mut setup = parse_case(&with("[0.0, -9.81]", "(scheme: Molteni)"), "p.ron", "p").unwrap();
+    setup.case.ddt.scheme = crate::case::DdtScheme::Fourtakas;
+    match crate::build_simulation(&setup) {
+        Err(crate::SolverError::Setup { reason }) => assert!(reason.contains("periodic"), "{reason}"),
+        Err(e) => panic!("another error: {e}"),
+        Ok(_) => panic!("built Fourtakas on a periodic vertical axis"),
     }
 }
