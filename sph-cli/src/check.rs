@@ -27,10 +27,58 @@ pub struct CheckReport {
     pub combination: String,
 }
 
-/// Builds the simulation (which validates it fully) and estimates its first step.
-pub fn check(setup: &Setup) -> Result<CheckReport, SolverError> {
+/// Why a case is refused before it runs.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckError {
+    /// The solver cannot be built for it.
+    #[error(transparent)]
+    Solver(#[from] SolverError),
+    /// What it asks for cannot be run as asked (an interval shorter than a step, too many steps).
+    #[error("{0}")]
+    Refused(String),
+}
+
+/// Builds the simulation (which validates it fully), estimates its first step and refuses what
+/// `sph run` would refuse ([`check_run`] without a checkpoint interval).
+pub fn check(setup: &Setup) -> Result<CheckReport, CheckError> {
+    check_run(setup, None)
+}
+
+/// [`check`] for a run that also writes a checkpoint every `checkpoint_every` seconds. Refuses:
+/// - a first time step that is not a finite positive number;
+/// - an output, probe or checkpoint interval shorter than the first time step (every step would
+///   write, and the interval would say nothing about the run);
+/// - more steps to the end than `run_limits.max_steps` (estimated as the end time over the first
+///   step; the step can shrink later, so the run may take more).
+pub fn check_run(setup: &Setup, checkpoint_every: Option<f64>) -> Result<CheckReport, CheckError> {
     let mut sim = build_simulation(setup)?;
     let dt = sim.estimate_time_step();
+    let time = &setup.case.time;
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(CheckError::Refused(format!(
+            "the first time step is {dt} s: the case's speeds or sound speed make no finite positive step"
+        )));
+    }
+    let intervals = [
+        ("time.output_interval", Some(time.output_interval)),
+        ("probes.interval", setup.case.probes.as_ref().map(|p| p.interval)),
+        ("--checkpoint-every", checkpoint_every),
+    ];
+    for (what, interval) in intervals {
+        if let Some(i) = interval.filter(|&i| i < dt) {
+            return Err(CheckError::Refused(format!(
+                "{what} = {i:?} s is shorter than the first time step ({dt:.4e} s): every step would write; give an interval of at least one step"
+            )));
+        }
+    }
+    let steps = time.end / dt;
+    let max = setup.case.run_limits.max_steps;
+    if steps > max as f64 {
+        return Err(CheckError::Refused(format!(
+            "about {steps:.3e} steps to t_end = {} s (first step {dt:.4e} s, c0 = {} m/s) is more than run_limits.max_steps = {max}: check dp, the sound speed, the CFL number and the gravity, or raise the limit (run_limits: (max_steps: N) in the case, or --max-steps N)",
+            time.end, setup.c0
+        )));
+    }
     Ok(CheckReport {
         fluid: setup.particles.fluid_pos.len(),
         walls: setup.particles.wall_pos.len(),
@@ -38,9 +86,20 @@ pub fn check(setup: &Setup) -> Result<CheckReport, SolverError> {
         c0: setup.c0,
         mass: setup.mass,
         dt_estimate: dt,
-        steps_estimate: setup.case.time.end / dt,
+        steps_estimate: steps,
         combination: sim.describe(),
     })
+}
+
+/// The number of outputs a run to `end` writes at every `interval`: the one at t = 0, one per
+/// whole interval, and a last one at `end` when it is not a multiple. Saturates at `u64::MAX`.
+pub fn output_count(end: f64, interval: f64) -> u64 {
+    let whole = (end / interval * (1.0 + 1e-12)).floor();
+    let mut n = (whole as u64).saturating_add(1);
+    if whole * interval < end * (1.0 - 1e-12) {
+        n = n.saturating_add(1);
+    }
+    n
 }
 
 impl CheckReport {
@@ -78,11 +137,12 @@ impl CheckReport {
         let _ = writeln!(s, "first step      {:.4e} s (estimated)", self.dt_estimate);
         let _ = writeln!(
             s,
-            "steps to end    about {:.0} (t_end = {} s, output every {} s: {} outputs)",
+            "steps to end    about {:.0} (limit {}; t_end = {} s, output every {} s: {} outputs)",
             self.steps_estimate,
+            c.run_limits.max_steps,
             c.time.end,
             c.time.output_interval,
-            (c.time.end / c.time.output_interval).round() as u64 + 1
+            output_count(c.time.end, c.time.output_interval)
         );
         s
     }
@@ -116,4 +176,18 @@ pub fn export_normals(setup: &Setup, path: &Path) -> Result<String, OutputError>
         );
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::output_count;
+
+    #[test]
+    fn output_counts_include_the_first_and_a_last_partial_one() {
+        assert_eq!(output_count(1.0, 0.05), 21);
+        assert_eq!(output_count(0.06, 0.01), 7);
+        assert_eq!(output_count(1.0, 0.3), 5, "0, 0.3, 0.6, 0.9 and the end");
+        assert_eq!(output_count(1.0, 1e8), 2, "t = 0 and the end");
+        assert_eq!(output_count(1.0, 1e-300), u64::MAX, "saturates, never wraps to 0");
+    }
 }

@@ -5,10 +5,11 @@ use crate::checkpoint::{
     write_checkpoint, Checkpoint, Manifest, ProbeState, ResumeError, RunState, CHECKPOINT_FILE,
 };
 use crate::output::{check_globals_header, check_length, OutputError, OutputWriter, ProbeWriter};
+use crate::schedule::Every;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use sph_solver::case::ProbeSettings;
 use sph_solver::probe::probe_columns;
-use sph_solver::{build_simulation, Setup, Simulation, SolverError};
+use sph_solver::{build_simulation, Setup, Simulation, SolverError, StepReport};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -72,6 +73,28 @@ pub enum RunError {
     Solver {
         /// The solver's diagnosis.
         source: SolverError,
+        /// Outputs written.
+        outputs: usize,
+        /// The output folder.
+        dir: String,
+    },
+    /// More of the fluid was excluded than `run_limits.max_lost_fraction` allows.
+    #[error("step {step}, t = {time:.6} s: {lost} of the {fluid} fluid particles are lost ({domain} left the domain, {density} the density limits), more than run_limits.max_lost_fraction = {limit} of the fluid: the run no longer holds the case's water; the {outputs} outputs written before stay valid in {dir}")]
+    LostFluid {
+        /// Step number.
+        step: u64,
+        /// Simulated time (s).
+        time: f64,
+        /// Fluid particles excluded.
+        lost: usize,
+        /// Fluid particles of the case.
+        fluid: usize,
+        /// Excluded for leaving the domain.
+        domain: usize,
+        /// Excluded for leaving the density limits.
+        density: usize,
+        /// The limit, a fraction of the fluid.
+        limit: f64,
         /// Outputs written.
         outputs: usize,
         /// The output folder.
@@ -146,10 +169,38 @@ pub fn run_simulation(
     rayon::scope(|_| run_loop(sim, setup, opts, None))
 }
 
-/// The output schedule: the next output time and the time of the last one written.
+/// The output schedule: the next output and the time of the last one written.
 struct Schedule {
-    next_output: f64,
+    outputs: Every,
     last_output_time: f64,
+}
+
+/// The error of a run that has lost more of its fluid than `run_limits.max_lost_fraction`
+/// allows (one comparison per step).
+fn lost_too_much(
+    sim: &dyn Simulation,
+    setup: &Setup,
+    report: &StepReport,
+    outputs: usize,
+    dir: &str,
+) -> Option<RunError> {
+    let fluid = setup.particles.fluid_pos.len();
+    let lost = fluid.saturating_sub(sim.active_fluid());
+    let limit = setup.case.run_limits.max_lost_fraction;
+    (lost as f64 > limit * fluid as f64).then(|| {
+        let d = sim.diagnostics();
+        RunError::LostFluid {
+            step: report.step,
+            time: report.time,
+            lost,
+            fluid,
+            domain: d.excluded_domain,
+            density: d.excluded_density,
+            limit,
+            outputs,
+            dir: dir.to_string(),
+        }
+    })
 }
 
 fn run_loop(
@@ -161,14 +212,13 @@ fn run_loop(
     let t = setup.case.time;
     let out_dir = &opts.out_dir;
     let dir = out_dir.display().to_string();
-    let resumed = from.is_some();
     let (mut out, mut probes, mut schedule, stale_outputs_removed) = match from {
         None => {
             let mut out = OutputWriter::create(out_dir, &setup.case.name)?;
             out.write(&sim.snapshot(), &sim.diagnostics())?;
             let probes = ProbeOutput::start(setup, out_dir, &*sim)?;
             let schedule = Schedule {
-                next_output: t.output_interval,
+                outputs: Every::after(t.output_interval, sim.time()),
                 last_output_time: sim.time(),
             };
             (out, probes, schedule, 0)
@@ -178,7 +228,7 @@ fn run_loop(
             let (out, removed) =
                 OutputWriter::reopen(out_dir, &setup.case.name, state.series, state.globals_bytes)?;
             let schedule = Schedule {
-                next_output: state.next_output,
+                outputs: Every::resumed(t.output_interval, state.next_output),
                 last_output_time: state.last_output_time,
             };
             (out, probes, schedule, removed)
@@ -186,27 +236,17 @@ fn run_loop(
     };
     let manifest = opts.manifest.as_ref();
     if let Some(m) = manifest {
-        let io = |path: PathBuf| {
-            move |source| OutputError::Io {
-                path: path.display().to_string(),
-                source,
-            }
-        };
-        m.write(out_dir)
-            .map_err(io(out_dir.join(crate::checkpoint::MANIFEST_FILE)))?;
-        if !resumed {
-            // a checkpoint of an earlier run in this folder no longer matches its outputs
-            let old = out_dir.join(CHECKPOINT_FILE);
-            if let Err(e) = std::fs::remove_file(&old) {
-                if e.kind() != std::io::ErrorKind::NotFound {
-                    return Err(io(old)(e).into());
-                }
-            }
-        }
+        m.write(out_dir).map_err(|source| OutputError::Io {
+            path: out_dir
+                .join(crate::checkpoint::MANIFEST_FILE)
+                .display()
+                .to_string(),
+            source,
+        })?;
     }
     let every = manifest.and_then(|m| m.checkpoint_every);
     // checkpoint times do not change the results, so they restart from the current time
-    let mut next_checkpoint = every.map(|e| e * ((sim.time() / e).floor() + 1.0));
+    let mut checkpoints = every.map(|e| Every::after(e, sim.time()));
     let mut checkpoint = None;
     let bar = progress_bar(opts.progress, t.end);
     let start = Instant::now();
@@ -214,9 +254,9 @@ fn run_loop(
     let mut particle_steps = 0f64;
     let mut last_draw = Instant::now();
     let mut interrupted = false;
-    // a step shorter than this fraction of the interval counts as landing on the output time
-    let eps = 1e-9 * t.output_interval;
-    while sim.time() < t.end - eps {
+    // a step this close to the end counts as reaching it (whatever the output interval)
+    let end_eps = 1e-9 * t.output_interval.min(t.end);
+    while sim.time() < t.end - end_eps {
         let report = match sim.step() {
             Ok(r) => r,
             Err(source) => {
@@ -230,12 +270,14 @@ fn run_loop(
         };
         steps += 1;
         particle_steps += sim.active_fluid() as f64;
-        if report.time >= schedule.next_output - eps {
+        if let Some(e) = lost_too_much(&*sim, setup, &report, out.count(), &dir) {
+            bar.abandon();
+            return Err(e);
+        }
+        if schedule.outputs.due(report.time) {
             out.write(&sim.snapshot(), &sim.diagnostics())?;
             schedule.last_output_time = report.time;
-            while schedule.next_output <= report.time + eps {
-                schedule.next_output += t.output_interval;
-            }
+            schedule.outputs.pass(report.time);
         }
         if let Some(p) = probes.as_mut() {
             p.after_step(&*sim, report.time)?;
@@ -253,12 +295,10 @@ fn run_loop(
             ));
         }
         let stop = opts.stop.as_ref().is_some_and(|s| s.load(Ordering::SeqCst))
-            || opts.stop_at.is_some_and(|at| report.time >= at - eps);
-        let due = match (next_checkpoint.as_mut(), every) {
-            (Some(next), Some(e)) if report.time >= *next - 1e-9 * e => {
-                while *next <= report.time + 1e-9 * e {
-                    *next += e;
-                }
+            || opts.stop_at.is_some_and(|at| report.time >= at - end_eps);
+        let due = match checkpoints.as_mut() {
+            Some(c) if c.due(report.time) => {
+                c.pass(report.time);
                 true
             }
             _ => false,
@@ -308,7 +348,7 @@ fn save(
 ) -> Result<PathBuf, OutputError> {
     let probes = match probes {
         Some(p) => Some(ProbeState {
-            next: p.next,
+            next: p.next.next_time(),
             rows: p.writer.rows() as u64,
             bytes: p.writer.bytes()?,
         }),
@@ -317,7 +357,7 @@ fn save(
     let state = RunState {
         case_hash: manifest.map_or(0, Manifest::hash),
         time: sim.time(),
-        next_output: schedule.next_output,
+        next_output: schedule.outputs.next_time(),
         last_output_time: schedule.last_output_time,
         series: out.series().to_vec(),
         globals_bytes: out.csv_bytes()?,
@@ -334,7 +374,7 @@ fn save(
 struct ProbeOutput<'a> {
     settings: &'a ProbeSettings,
     writer: ProbeWriter,
-    next: f64,
+    next: Every,
     values: Vec<Option<f64>>,
 }
 
@@ -347,7 +387,7 @@ impl<'a> ProbeOutput<'a> {
         let mut p = Self {
             settings,
             writer: ProbeWriter::create(dir, &probe_columns(settings, setup.dim))?,
-            next: settings.interval,
+            next: Every::after(settings.interval, sim.time()),
             values: Vec::new(),
         };
         p.sample(sim)?;
@@ -368,7 +408,7 @@ impl<'a> ProbeOutput<'a> {
                     state.rows as usize,
                     state.bytes,
                 )?,
-                next: state.next,
+                next: Every::resumed(settings.interval, state.next),
                 values: Vec::new(),
             })),
             _ => Err(OutputError::Invalid(format!(
@@ -381,13 +421,9 @@ impl<'a> ProbeOutput<'a> {
     /// Writes a row after the first step that reaches each multiple of the interval (as the VTU
     /// outputs: steps are not shortened to land on it, the row gives the step's time).
     fn after_step(&mut self, sim: &dyn Simulation, time: f64) -> Result<(), OutputError> {
-        let interval = self.settings.interval;
-        let eps = 1e-9 * interval;
-        if time >= self.next - eps {
+        if self.next.due(time) {
             self.sample(sim)?;
-            while self.next <= time + eps {
-                self.next += interval;
-            }
+            self.next.pass(time);
         }
         Ok(())
     }

@@ -189,12 +189,21 @@ pub fn run_scheme(opts: &StillWaterOptions, scheme: DdtScheme) -> Result<SchemeR
     let setup = study_setup(opts, scheme)?;
     let scene = Scene::of(&setup)?;
     let vertical = setup.dim - 1;
+    let first = crate::check::check(&setup)
+        .map_err(|e| e.to_string())?
+        .dt_estimate;
+    if opts.sample_interval < first {
+        return Err(format!(
+            "--sample {:?} s is shorter than the first time step ({first:.4e} s): every step would be a sample; give at least one step",
+            opts.sample_interval
+        ));
+    }
     let mut sim = build_simulation(&setup).map_err(|e| e.to_string())?;
     let end = setup.case.time.end;
-    let eps = 1e-9 * opts.sample_interval;
+    let eps = 1e-9 * opts.sample_interval.min(end);
     let start = Instant::now();
     let mut samples = vec![scene.sample(&sim.snapshot(), vertical)];
-    let mut next = opts.sample_interval;
+    let mut next = crate::schedule::Every::after(opts.sample_interval, sim.time());
     let mut steps = 0;
     let mut failure = None;
     let mut last = sim.snapshot();
@@ -202,12 +211,10 @@ pub fn run_scheme(opts: &StillWaterOptions, scheme: DdtScheme) -> Result<SchemeR
         match sim.step() {
             Ok(r) => {
                 steps += 1;
-                if r.time >= next - eps {
+                if next.due(r.time) {
                     last = sim.snapshot();
                     samples.push(scene.sample(&last, vertical));
-                    while next <= r.time + eps {
-                        next += opts.sample_interval;
-                    }
+                    next.pass(r.time);
                 }
             }
             Err(e) => {

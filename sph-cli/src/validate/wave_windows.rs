@@ -31,6 +31,9 @@ pub struct WindowRow {
     pub period_6: f64,
 }
 
+/// The most windows one call analyses.
+pub const MAX_WINDOWS: usize = 10_000;
+
 /// Splits the series of `table` from `start` into windows of `window` seconds (the last one only
 /// if whole) and analyses each.
 pub fn wave_windows(table: &SeriesTable, start: f64, window: f64) -> Result<Vec<WindowRow>, String> {
@@ -51,8 +54,19 @@ pub fn wave_windows(table: &SeriesTable, start: f64, window: f64) -> Result<Vec<
     let six = GAUGES.iter().position(|&x| x == 6.0).unwrap_or(0);
     let mut rows = Vec::new();
     let mut from = start;
+    // the windows are counted first, so that a window too small to move the start (or one of
+    // millions) is refused instead of looped over
+    let count = ((end + 1e-9 - start) / window).floor();
+    if count > MAX_WINDOWS as f64 {
+        return Err(format!(
+            "--window {window} s makes {count:.3e} windows between {start} s and {end} s; at most {MAX_WINDOWS}"
+        ));
+    }
     // a sample lands within one probe interval after each window's end
-    while from + window <= end + 1e-9 {
+    for _ in 0..count.max(0.0) as usize {
+        if from + window > end + 1e-9 {
+            break;
+        }
         let to = from + window;
         let keep: Vec<usize> = (0..times.len())
             .filter(|&i| times[i] >= from && times[i] <= to)
@@ -177,6 +191,9 @@ mod tests {
         let text = render(&rows);
         assert!(text.contains("| 20-40 |"), "{text}");
         assert!(wave_windows(&table, 0.0, 50.0).is_err());
+        // a window that cannot move the start is refused, not looped over
+        let e = wave_windows(&table, 0.0, 1e-30).unwrap_err();
+        assert!(e.contains("at most 10000"), "{e}");
         table.header[2] = "eta_x".into();
         let err = wave_windows(&table, 0.0, 20.0).unwrap_err();
         assert!(err.contains("`eta_4`"), "{err}");

@@ -72,6 +72,60 @@ pub struct Case {
     /// (default: none; docs/probes.md).
     #[serde(default)]
     pub probes: Option<ProbeSettings>,
+    /// Limits on what a run may take (PLACEHOLDER until the case-limits branch lands).
+    #[serde(default)]
+    pub run_limits: RunLimits,
+}
+
+/// Limits on what a run may take (PLACEHOLDER until the case-limits branch lands).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RunLimits {
+    /// Most particles.
+    #[serde(default = "default_max_particles")]
+    pub max_particles: u64,
+    /// Most steps.
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u64,
+    /// Largest fraction of the fluid lost.
+    #[serde(default = "default_max_lost_fraction")]
+    pub max_lost_fraction: f64,
+}
+
+/// PLACEHOLDER until the case-limits branch lands.
+pub fn check_run_name(name: &str) -> Result<(), String> {
+    let ok = !name.is_empty()
+        && name != "."
+        && name != ".."
+        && name.len() <= 100
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b"-_.".contains(&b));
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("{name:?} is not a plain file name"))
+    }
+}
+
+fn default_max_particles() -> u64 {
+    50_000_000
+}
+fn default_max_steps() -> u64 {
+    1_000_000_000
+}
+fn default_max_lost_fraction() -> f64 {
+    0.1
+}
+
+impl Default for RunLimits {
+    fn default() -> Self {
+        Self {
+            max_particles: default_max_particles(),
+            max_steps: default_max_steps(),
+            max_lost_fraction: default_max_lost_fraction(),
+        }
+    }
 }
 
 fn default_rho0() -> f64 {
