@@ -11,10 +11,13 @@ pub mod checkpoint;
 pub mod output;
 pub mod plot;
 pub mod resume;
+pub mod run_folder;
 pub mod runner;
+pub mod schedule;
+pub mod signals;
 pub mod study;
 pub mod tradeoff;
 pub mod validate;
 
-pub use check::{check, CheckReport};
+pub use check::{check, check_run, CheckError, CheckReport};
 pub use runner::{run, run_simulation, RunError, RunOptions, RunSummary};

@@ -1,12 +1,13 @@
 //! `sph`: check and run SPH case files.
 
 use clap::{Parser, Subcommand};
+use sph_cli::run_folder::{refuse_output_over_input, RunFolder};
 use sph_cli::study::still_water::{self, StillWaterOptions};
 use sph_solver::case::DdtScheme;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 #[derive(Parser)]
@@ -30,6 +31,8 @@ enum Command {
         /// normals as line segments to FILE-ghosts.vtu beside it (for ParaView).
         #[arg(long, value_name = "FILE.vtu")]
         normals: Option<PathBuf>,
+        #[command(flatten)]
+        limits: LimitArgs,
     },
     /// Run a case to its end time, or continue a run from its checkpoint (--resume DIR).
     ///
@@ -66,6 +69,59 @@ enum Command {
         #[arg(long, default_value_t = 20.0)]
         from: f64,
     },
+}
+
+/// Flags that raise (or lower) the case's `run_limits`.
+#[derive(clap::Args, Clone, Copy, Debug)]
+struct LimitArgs {
+    /// Refuse a case of more particles than this (default: the case's run_limits.max_particles,
+    /// 50 000 000 unless it says otherwise).
+    #[arg(long, value_name = "N", value_parser = count)]
+    max_particles: Option<u64>,
+    /// Refuse a run of more steps than this, estimated from the first step (default: the case's
+    /// run_limits.max_steps, 1e9 unless it says otherwise).
+    #[arg(long, value_name = "N", value_parser = count)]
+    max_steps: Option<u64>,
+}
+
+impl LimitArgs {
+    fn apply(&self, limits: &mut sph_solver::case::RunLimits) {
+        if let Some(n) = self.max_particles {
+            limits.max_particles = n;
+        }
+        if let Some(n) = self.max_steps {
+            limits.max_steps = n;
+        }
+    }
+}
+
+/// A count of at least 1, written as an integer or in exponent form (`1e10`).
+fn count(s: &str) -> Result<u64, String> {
+    if let Ok(n) = s.parse::<u64>() {
+        return if n >= 1 {
+            Ok(n)
+        } else {
+            Err("must be at least 1".into())
+        };
+    }
+    match s.parse::<f64>() {
+        Ok(x) if x >= 1.0 && x < u64::MAX as f64 && x.fract() == 0.0 => Ok(x as u64),
+        _ => Err(format!("{s:?} is not a whole number between 1 and {}", u64::MAX)),
+    }
+}
+
+/// Reads and validates a case file with `limits` applied to its run_limits.
+fn load_case_with(path: &std::path::Path, limits: &LimitArgs) -> Result<(String, sph_solver::Setup), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let file = path.display().to_string();
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut case = sph_solver::case::read_case(&text, &file, &stem).map_err(|e| e.to_string())?;
+    limits.apply(&mut case.run_limits);
+    let setup = sph_solver::case::prepare(case, &text, &file).map_err(|e| e.to_string())?;
+    Ok((text, setup))
 }
 
 /// Arguments of `sph tradeoff`.
@@ -293,6 +349,9 @@ struct PlotArgs {
 fn plot(args: PlotArgs) -> ExitCode {
     use sph_cli::output::series_csv::{plot_series_csv, SeriesPlotOptions};
     let out = args.out.clone().unwrap_or_else(|| args.csv.with_extension("png"));
+    if let Err(e) = refuse_output_over_input("--out", &out, &[&args.csv]) {
+        return fail(&e);
+    }
     let opts = SeriesPlotOptions {
         columns: args.columns,
         title: args.title,
@@ -318,10 +377,25 @@ fn main() -> ExitCode {
         Command::Plot(args) => plot(args),
         Command::Validate(args) => validate(args),
         Command::Tradeoff(args) => tradeoff(args),
-        Command::Check { case, normals } => {
-            let setup = match sph_solver::load_case(&case) {
-                Ok(s) => s,
-                Err(e) => return fail(&e.to_string()),
+        Command::Check {
+            case,
+            normals,
+            limits,
+        } => {
+            if let Some(path) = &normals {
+                let ghosts = sph_cli::output::ghosts_path(path);
+                for (flag, out) in [
+                    ("--normals", path.as_path()),
+                    ("--normals (its ghosts file)", ghosts.as_path()),
+                ] {
+                    if let Err(e) = refuse_output_over_input(flag, out, &[&case]) {
+                        return fail(&e);
+                    }
+                }
+            }
+            let setup = match load_case_with(&case, &limits) {
+                Ok((_, s)) => s,
+                Err(e) => return fail(&e),
             };
             match sph_cli::check(&setup) {
                 Ok(r) => {
@@ -394,9 +468,16 @@ struct RunArgs {
     /// have changed).
     #[arg(required_unless_present = "resume")]
     case: Option<PathBuf>,
-    /// Output folder (default: out/NAME).
+    /// Output folder (default: out/NAME). A folder that holds an earlier run is refused (see
+    /// --resume and --overwrite); other files in it are left alone.
     #[arg(long, conflicts_with = "resume")]
     out: Option<PathBuf>,
+    /// Replace the earlier run in the output folder: delete all of its files (its VTU series, PVD,
+    /// CSV files, checkpoint and run.ron) before writing. Other files in the folder are kept.
+    #[arg(long, conflicts_with = "resume")]
+    overwrite: bool,
+    #[command(flatten)]
+    limits: LimitArgs,
     /// Continue the run in this output folder from its checkpoint, appending to its outputs.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
@@ -438,75 +519,20 @@ fn run(args: RunArgs) -> ExitCode {
     {
         return fail(&e);
     }
-    // a fresh run: load the case; a resume: read the folder back (nothing is changed there yet)
-    let (setup, manifest, checkpoint, out_dir) = if let Some(dir) = &args.resume {
-        let r = match sph_cli::resume::prepare(dir, args.case.as_deref()) {
-            Ok(r) => r,
-            Err(e) => return fail(&e.to_string()),
-        };
-        let mut setup = r.setup;
-        let mut manifest = r.manifest;
-        if let Some(end) = args.end {
-            setup.case.time.end = end;
-            manifest.end = end;
-        }
-        if args.checkpoint_every.is_some() {
-            manifest.checkpoint_every = args.checkpoint_every;
-        }
-        eprintln!(
-            "resuming {} from t = {:.6} s ({} outputs so far) with the case {}",
-            dir.display(),
-            r.checkpoint.run.time,
-            r.checkpoint.run.series.len(),
-            r.case_path.display()
-        );
-        (setup, manifest, Some(r.checkpoint), dir.clone())
-    } else {
-        // clap requires the case without --resume
-        let Some(case) = args.case.as_deref() else {
-            return fail("give a case file, or --resume DIR");
-        };
-        let text = match std::fs::read_to_string(case) {
-            Ok(t) => t,
-            Err(e) => return fail(&format!("{}: {e}", case.display())),
-        };
-        let stem = case
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let mut setup = match sph_solver::parse_case(&text, &case.display().to_string(), &stem) {
-            Ok(s) => s,
-            Err(e) => return fail(&e.to_string()),
-        };
-        if let Some(end) = args.end {
-            setup.case.time.end = end;
-        }
-        let manifest = sph_cli::checkpoint::Manifest::new(
-            case,
-            &text,
-            &setup.case.name,
-            setup.case.time.end,
-            args.checkpoint_every,
-        );
-        let out_dir = args
-            .out
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out").join(&setup.case.name));
-        if out_dir.join(sph_cli::checkpoint::CHECKPOINT_FILE).exists() {
-            eprintln!(
-                "note: {} holds the checkpoint of an earlier run, which this run replaces \
-                 (to continue that run instead: sph run --resume {})",
-                out_dir.display(),
-                out_dir.display()
-            );
-        }
-        (setup, manifest, None, out_dir)
-    };
+    // from here on a signal stops the run cleanly (a second one exits at once)
     let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = stop.clone();
-        let _ = ctrlc::set_handler(move || stop.store(true, Ordering::SeqCst));
+    if let Err(e) = sph_cli::signals::install(stop.clone()) {
+        return fail(&e);
     }
+    let prepared = match &args.resume {
+        Some(dir) => prepare_resume(&args, dir),
+        None => prepare_fresh(&args),
+    };
+    let (setup, manifest, checkpoint, folder) = match prepared {
+        Ok(p) => p,
+        Err(e) => return fail(&e),
+    };
+    let out_dir = folder.dir().to_path_buf();
     let opts = sph_cli::RunOptions {
         out_dir: out_dir.clone(),
         progress: !args.quiet && std::io::stderr().is_terminal(),
@@ -526,6 +552,8 @@ fn run(args: RunArgs) -> ExitCode {
         Some(c) => sph_cli::runner::resume(&setup, &opts, c),
         None => sph_cli::run(&setup, &opts),
     };
+    // the folder stays locked until the run's files are all written
+    drop(folder);
     match result {
         Ok(s) => {
             report(&s, &out_dir);
@@ -533,6 +561,78 @@ fn run(args: RunArgs) -> ExitCode {
         }
         Err(e) => fail(&e.to_string()),
     }
+}
+
+/// What a run starts from: the case, its manifest, the checkpoint of a resume, the locked folder.
+type Prepared = (
+    sph_solver::Setup,
+    sph_cli::checkpoint::Manifest,
+    Option<sph_cli::checkpoint::Checkpoint>,
+    RunFolder,
+);
+
+/// A resume: the folder locked first, then read back and checked (nothing in it is changed yet).
+fn prepare_resume(args: &RunArgs, dir: &std::path::Path) -> Result<Prepared, String> {
+    // a folder without a manifest is no run folder: say so without creating the lock file there
+    if !dir.join(sph_cli::checkpoint::MANIFEST_FILE).is_file() {
+        sph_cli::checkpoint::Manifest::read(dir).map_err(|e| e.to_string())?;
+    }
+    let folder = RunFolder::lock(dir, false).map_err(|e| e.to_string())?;
+    let changes = sph_cli::resume::ResumeChanges {
+        end: args.end,
+        max_particles: args.limits.max_particles,
+        max_steps: args.limits.max_steps,
+    };
+    let r = sph_cli::resume::prepare(dir, args.case.as_deref(), changes).map_err(|e| e.to_string())?;
+    let mut manifest = r.manifest;
+    if args.checkpoint_every.is_some() {
+        manifest.checkpoint_every = args.checkpoint_every;
+    }
+    sph_cli::check_run(&r.setup, manifest.checkpoint_every).map_err(|e| e.to_string())?;
+    eprintln!(
+        "resuming {} from t = {:.6} s ({} outputs so far) with the case {}",
+        dir.display(),
+        r.checkpoint.run.time,
+        r.checkpoint.run.series.len(),
+        r.case_path.display()
+    );
+    Ok((r.setup, manifest, Some(r.checkpoint), folder))
+}
+
+/// A fresh run: the case loaded and checked in full before the output folder is touched; then
+/// the folder locked and claimed (an earlier run in it refused, or removed with --overwrite).
+fn prepare_fresh(args: &RunArgs) -> Result<Prepared, String> {
+    // clap requires the case without --resume
+    let Some(case) = args.case.as_deref() else {
+        return Err("give a case file, or --resume DIR".into());
+    };
+    let (text, mut setup) = load_case_with(case, &args.limits)?;
+    if let Some(end) = args.end {
+        setup.case.time.end = end;
+    }
+    sph_cli::check_run(&setup, args.checkpoint_every).map_err(|e| e.to_string())?;
+    let manifest = sph_cli::checkpoint::Manifest::new(
+        case,
+        &text,
+        &setup.case.name,
+        setup.case.time.end,
+        args.checkpoint_every,
+    );
+    let out_dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out").join(&setup.case.name));
+    let folder = RunFolder::lock(&out_dir, true).map_err(|e| e.to_string())?;
+    let removed = folder
+        .claim_fresh(&setup.case.name, &[case], args.overwrite)
+        .map_err(|e| e.to_string())?;
+    if removed > 0 {
+        eprintln!(
+            "--overwrite: removed the {removed} files of the earlier run in {}",
+            out_dir.display()
+        );
+    }
+    Ok((setup, manifest, None, folder))
 }
 
 fn report(s: &sph_cli::RunSummary, out_dir: &std::path::Path) {
@@ -576,8 +676,19 @@ fn report(s: &sph_cli::RunSummary, out_dir: &std::path::Path) {
     }
 }
 
+/// The most threads `--threads` may ask for, as a multiple of the cores: more only add switching
+/// (and thousands exhaust the process's thread limit).
+const THREADS_PER_CORE: usize = 8;
+
 fn set_threads(threads: Option<usize>) -> Result<(), String> {
     if let Some(n) = threads {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        if n == 0 || n > THREADS_PER_CORE * cores {
+            return Err(format!(
+                "--threads {n}: give 1 to {} ({THREADS_PER_CORE} per core; this machine has {cores} cores)",
+                THREADS_PER_CORE * cores
+            ));
+        }
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build_global()

@@ -2,7 +2,8 @@
 //! anything that does not match, before any file is touched.
 
 use crate::checkpoint::{read_checkpoint, Checkpoint, Manifest, ResumeError, CHECKPOINT_FILE, MANIFEST_FILE};
-use sph_solver::{parse_case, Setup};
+use sph_solver::case::read_case;
+use sph_solver::Setup;
 use std::path::{Path, PathBuf};
 
 /// A run folder read back, ready for [`crate::runner::resume`].
@@ -17,11 +18,30 @@ pub struct Resumable {
     pub case_path: PathBuf,
 }
 
+/// What a resume may change of the run: its end time, and the limits on the case (flags of
+/// `sph run`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ResumeChanges {
+    /// A new end time (s); it may not lie before the checkpoint.
+    pub end: Option<f64>,
+    /// `run_limits.max_particles`, instead of the case's.
+    pub max_particles: Option<u64>,
+    /// `run_limits.max_steps`, instead of the case's.
+    pub max_steps: Option<u64>,
+}
+
 /// Reads `DIR/run.ron` and `DIR/checkpoint.bin`, finds the case file (`case` when given, else the
 /// manifest's canonical path, else its path as given), checks that its text is the one the run
-/// started with, and rebuilds the case with the manifest's end time. Errors name the file.
-pub fn prepare(dir: &Path, case: Option<&Path>) -> Result<Resumable, ResumeError> {
-    let manifest = Manifest::read(dir)?;
+/// started with, and rebuilds the case with the manifest's end time (or `changes.end`). Refuses a
+/// run name that is not a plain file name, a checkpoint whose run state does not fit the run, an
+/// end time before the checkpoint, and a VTU file of the series that is missing. Errors name the
+/// file. Nothing is changed in `dir`.
+pub fn prepare(dir: &Path, case: Option<&Path>, changes: ResumeChanges) -> Result<Resumable, ResumeError> {
+    let mut manifest = Manifest::read(dir)?;
+    sph_solver::case::check_run_name(&manifest.name).map_err(|e| ResumeError::File {
+        path: dir.join(MANIFEST_FILE).display().to_string(),
+        message: format!("name: {e}"),
+    })?;
     let checkpoint = read_checkpoint(dir)?;
     if checkpoint.run.case_hash != manifest.hash() {
         return Err(ResumeError::File {
@@ -62,8 +82,39 @@ pub fn prepare(dir: &Path, case: Option<&Path>) -> Result<Resumable, ResumeError
                 dir.join(MANIFEST_FILE).display()
             ),
         })?;
+    let at = checkpoint.run.time;
+    if let Some(end) = changes.end {
+        if end < at {
+            return Err(ResumeError::File {
+                path: dir.join(CHECKPOINT_FILE).display().to_string(),
+                message: format!(
+                    "--end {end} lies before the checkpoint at t = {at} s: a resume can only go on from it (to end a run earlier, start it again into another folder)"
+                ),
+            });
+        }
+        manifest.end = end;
+    }
+    for (_, vtu) in &checkpoint.run.series {
+        let path = dir.join(vtu);
+        if !path.is_file() {
+            return Err(ResumeError::File {
+                path: path.display().to_string(),
+                message: format!(
+                    "missing: the checkpoint's output series lists it, so the run in {} is no longer whole and cannot be continued",
+                    dir.display()
+                ),
+            });
+        }
+    }
     let file = case_path.display().to_string();
-    let mut setup = parse_case(&text, &file, &manifest.name)?;
+    let mut parsed = read_case(&text, &file, &manifest.name)?;
+    if let Some(n) = changes.max_particles {
+        parsed.run_limits.max_particles = n;
+    }
+    if let Some(n) = changes.max_steps {
+        parsed.run_limits.max_steps = n;
+    }
+    let mut setup = sph_solver::case::prepare(parsed, &text, &file)?;
     setup.case.name = manifest.name.clone();
     setup.case.time.end = manifest.end;
     Ok(Resumable {

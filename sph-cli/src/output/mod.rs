@@ -85,6 +85,14 @@ pub fn check_globals_header(path: &Path) -> Result<(), OutputError> {
     Ok(())
 }
 
+/// Creates `path` for writing, refusing one that exists.
+pub(crate) fn create_new(path: &Path) -> std::io::Result<std::fs::File> {
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(path)
+}
+
 /// Writes a run's outputs into one folder: `NAME_NNNN.vtu`, `NAME.pvd` (rewritten atomically after
 /// every output, so it always lists exactly the files written) and `NAME_globals.csv` (one row per
 /// output, flushed at once).
@@ -97,15 +105,29 @@ pub struct OutputWriter {
 }
 
 impl OutputWriter {
-    /// Creates the folder and the CSV file with its header.
+    /// Creates the folder and the CSV file with its header. Refuses a folder that already holds
+    /// files of a run ([`crate::run_folder::is_run_file`]): a run never writes over a file it did
+    /// not create (`sph run` removes an earlier run's files first only with `--overwrite`).
     pub fn create(dir: &Path, name: &str) -> Result<Self, OutputError> {
         let io = |path: &Path| {
             let path = path.display().to_string();
             move |source| OutputError::Io { path, source }
         };
         std::fs::create_dir_all(dir).map_err(io(dir))?;
+        let taken = std::fs::read_dir(dir)
+            .map_err(io(dir))?
+            .flatten()
+            .filter_map(|e| e.file_name().into_string().ok())
+            .filter(|f| crate::run_folder::is_run_file(f, name))
+            .min();
+        if let Some(f) = taken {
+            return Err(OutputError::Invalid(format!(
+                "{}: holds {f} of an earlier run; a run writes only into a folder without one",
+                dir.display()
+            )));
+        }
         let csv_path = dir.join(format!("{name}_globals.csv"));
-        let file = std::fs::File::create(&csv_path).map_err(io(&csv_path))?;
+        let file = create_new(&csv_path).map_err(io(&csv_path))?;
         let mut csv = csv::Writer::from_writer(file);
         let cerr = |p: &Path| {
             let path = p.display().to_string();

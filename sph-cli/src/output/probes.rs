@@ -16,10 +16,10 @@ impl ProbeWriter {
     /// The file name inside the output folder.
     pub const FILE: &'static str = "probes.csv";
 
-    /// Creates `DIR/probes.csv` (the folder must exist) with its header.
+    /// Creates `DIR/probes.csv` (the folder must exist, the file must not) with its header.
     pub fn create(dir: &Path, columns: &[String]) -> Result<Self, OutputError> {
         let path = dir.join(Self::FILE);
-        let file = std::fs::File::create(&path).map_err(|source| OutputError::Io {
+        let file = super::create_new(&path).map_err(|source| OutputError::Io {
             path: path.display().to_string(),
             source,
         })?;
