@@ -95,7 +95,11 @@ fn check_writes_the_normals_and_refuses_a_missing_folder() {
     assert!(vtu.contains("NumberOfPoints=\"528\""));
     assert!(dir.join("n-ghosts.vtu").exists());
     // no temporary file is left behind by the atomic writes
-    assert!(!dir.join("n.vtu.tmp").exists());
+    let temporaries = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "tmp"))
+        .count();
+    assert_eq!(temporaries, 0);
 
     let missing = dir.join("no_such_folder").join("n.vtu");
     let out = sph()

@@ -125,7 +125,11 @@ fn a_run_stopped_half_way_and_resumed_ends_byte_identical() {
     assert!(err.contains("interrupted"), "{err}");
     assert!(err.contains(&format!("sph run --resume {}", s(&b))), "{err}");
     assert!(b.join("checkpoint.bin").is_file() && b.join("run.ron").is_file());
-    assert!(!b.join("checkpoint.bin.tmp").exists());
+    let temporaries = std::fs::read_dir(&b)
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "tmp"))
+        .count();
+    assert_eq!(temporaries, 0, "no temporary file left");
     // stopped after t = 0.03: outputs 0 to 3, no extra output at the stop
     let half = outputs(&b);
     assert!(half.contains_key("tiny_0003.vtu") && !half.contains_key("tiny_0004.vtu"));
