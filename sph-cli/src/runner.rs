@@ -100,6 +100,18 @@ pub enum RunError {
         /// The output folder.
         dir: String,
     },
+    /// The run reached `run_limits.max_steps` before its end time.
+    #[error("step {step}, t = {time:.6} s: the run reached run_limits.max_steps = {max_steps} before its end time (the time step shrank below the first one's estimate){}", resume.as_deref().unwrap_or(""))]
+    StepLimit {
+        /// Step number.
+        step: u64,
+        /// Simulated time (s).
+        time: f64,
+        /// The limit.
+        max_steps: u64,
+        /// How to go on, when a checkpoint was written.
+        resume: Option<String>,
+    },
     /// Output could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
@@ -273,6 +285,23 @@ fn run_loop(
         if let Some(e) = lost_too_much(&*sim, setup, &report, out.count(), &dir) {
             bar.abandon();
             return Err(e);
+        }
+        let max_steps = setup.case.run_limits.max_steps;
+        if report.step >= max_steps && sim.time() < t.end - end_eps {
+            // the state is sound: keep it, so the run can go on under a raised limit
+            let saved = match manifest {
+                Some(_) => Some(save(&*sim, manifest, out_dir, &out, probes.as_ref(), &schedule)?),
+                None => None,
+            };
+            bar.abandon();
+            return Err(RunError::StepLimit {
+                step: report.step,
+                time: report.time,
+                max_steps,
+                resume: saved.map(|_| {
+                    format!("; its state is saved: sph run --resume {dir} --max-steps N continues it")
+                }),
+            });
         }
         if schedule.outputs.due(report.time) {
             out.write(&sim.snapshot(), &sim.diagnostics())?;

@@ -268,3 +268,67 @@ fn studies_at_an_absurd_resolution_are_refused_before_any_particle_is_built() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_run_that_reaches_the_step_limit_stops_with_its_state_saved() {
+    let dir = scratch("step-limit");
+    // the estimate (end over the first step) is below the steps the run takes, since the step
+    // shrinks as the column collapses: a limit between the two passes the check and stops the run
+    let o = sph_within(&dir, &["check", "tiny.ron"], 20.0);
+    let text = String::from_utf8_lossy(&o.stdout).into_owned();
+    let estimate: u64 = text
+        .split("about ")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no estimate in\n{text}"));
+    let straight = dir.join("straight");
+    let err = run_ok(&dir, &["run", "tiny.ron", "--quiet", "--out", s(&straight)]);
+    let steps: u64 = err
+        .split(" after ")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no step count in\n{err}"));
+    assert!(
+        estimate + 1 < steps,
+        "premise: estimate {estimate}, steps {steps}"
+    );
+    let limit = (estimate + 1).to_string();
+    let out = dir.join("d");
+    let o = sph_within(
+        &dir,
+        &[
+            "run",
+            "tiny.ron",
+            "--quiet",
+            "--out",
+            s(&out),
+            "--max-steps",
+            &limit,
+        ],
+        60.0,
+    );
+    assert_refused(
+        &o,
+        &[
+            &format!("reached run_limits.max_steps = {limit}"),
+            "sph run --resume",
+        ],
+    );
+    // raised, the run goes on to the same files as the run without a limit
+    run_ok(
+        &dir,
+        &["run", "--resume", s(&out), "--quiet", "--max-steps", "1000000"],
+    );
+    let (a, b) = (snapshot(&straight), snapshot(&out));
+    for (name, bytes) in &a {
+        if name
+            .extension()
+            .is_some_and(|x| x == "vtu" || x == "csv" || x == "pvd")
+        {
+            assert!(b.get(name) == Some(bytes), "{} differs", name.display());
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
