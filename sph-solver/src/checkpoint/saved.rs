@@ -1,0 +1,224 @@
+//! The restorable part of a solver's state as plain values, so that a checkpoint is read and
+//! checked in full before any of it reaches the solver (and so that the solver's own state can be
+//! put back if the final re-sort fails).
+
+use super::codec::{Reader, Writer};
+use super::CheckpointError;
+use crate::body_force::BodyForce;
+use crate::solver::Solver;
+use crate::viscosity::Viscosity;
+use sph_boundary::WallModel;
+use sph_ddt::DensityDiffusion;
+use sph_kernels::{Kernel, Vector};
+
+/// Everything [`Solver::save_state`] writes after the header, field by field. The counts are kept
+/// as written (`u64`), and the symplectic step limit as its flag and value, so the checks see
+/// exactly what the bytes say.
+#[derive(Clone, Debug)]
+pub(super) struct Saved<V: Vector<Real = f64>> {
+    pub time: f64,
+    pub step: u64,
+    /// `(flag, value)`: flag 1 with the limit, or 0 with 0.0.
+    pub dt_limit: (u32, f64),
+    pub verlet_count: u32,
+    pub last_dt: f64,
+    pub n_excluded_density: u64,
+    pub n_excluded_domain: u64,
+    pub n_active: u64,
+    pub fluid: SavedFluid<V>,
+    pub walls: SavedWalls<V>,
+}
+
+/// The fluid arrays of a [`Saved`] state.
+#[derive(Clone, Debug)]
+pub(super) struct SavedFluid<V: Vector<Real = f64>> {
+    pub pos: Vec<V>,
+    pub vel: Vec<V>,
+    pub rho: Vec<f64>,
+    pub id: Vec<u32>,
+    pub excluded: Vec<bool>,
+    pub pos_saved: Vec<V>,
+    pub vel_saved: Vec<V>,
+    pub rho_saved: Vec<f64>,
+}
+
+/// The wall arrays of a [`Saved`] state.
+#[derive(Clone, Debug)]
+pub(super) struct SavedWalls<V: Vector<Real = f64>> {
+    pub pos: Vec<V>,
+    pub vel: Vec<V>,
+    pub rho: Vec<f64>,
+    pub rho_saved: Vec<f64>,
+    pub id: Vec<u32>,
+    pub normal: Vec<V>,
+    pub wall_vel: Vec<V>,
+    pub pos0: Vec<V>,
+    pub normal0: Vec<V>,
+    pub group: Vec<u32>,
+    pub wall_acc: Vec<V>,
+}
+
+const FLUID: &str = "the number of fluid particles";
+const WALLS: &str = "the number of wall particles";
+
+impl<V: Vector<Real = f64>> Saved<V> {
+    /// Reads the state from `r` for a solver of `n_fluid` fluid and `n_wall` wall particles (an
+    /// array of another length is a [`CheckpointError::Mismatch`]).
+    pub fn read(r: &mut Reader<'_>, n_fluid: usize, n_wall: usize) -> Result<Self, CheckpointError> {
+        Ok(Self {
+            time: r.f64()?,
+            step: r.u64()?,
+            dt_limit: (r.u32()?, r.f64()?),
+            verlet_count: r.u32()?,
+            last_dt: r.f64()?,
+            n_excluded_density: r.u64()?,
+            n_excluded_domain: r.u64()?,
+            n_active: r.u64()?,
+            fluid: SavedFluid {
+                pos: r.vectors(n_fluid, FLUID)?,
+                vel: r.vectors(n_fluid, FLUID)?,
+                rho: r.reals(n_fluid, FLUID)?,
+                id: r.u32s(n_fluid, FLUID)?,
+                excluded: r.flags(n_fluid, FLUID)?,
+                pos_saved: r.vectors(n_fluid, FLUID)?,
+                vel_saved: r.vectors(n_fluid, FLUID)?,
+                rho_saved: r.reals(n_fluid, FLUID)?,
+            },
+            walls: SavedWalls {
+                pos: r.vectors(n_wall, WALLS)?,
+                vel: r.vectors(n_wall, WALLS)?,
+                rho: r.reals(n_wall, WALLS)?,
+                rho_saved: r.reals(n_wall, WALLS)?,
+                id: r.u32s(n_wall, WALLS)?,
+                normal: r.vectors(n_wall, WALLS)?,
+                wall_vel: r.vectors(n_wall, WALLS)?,
+                pos0: r.vectors(n_wall, WALLS)?,
+                normal0: r.vectors(n_wall, WALLS)?,
+                group: r.u32s(n_wall, WALLS)?,
+                wall_acc: r.vectors(n_wall, WALLS)?,
+            },
+        })
+    }
+
+    /// Appends the state in the order [`Saved::read`] reads it.
+    pub fn write(&self, w: &mut Writer<'_>) {
+        w.f64(self.time);
+        w.u64(self.step);
+        w.u32(self.dt_limit.0);
+        w.f64(self.dt_limit.1);
+        w.u32(self.verlet_count);
+        w.f64(self.last_dt);
+        w.u64(self.n_excluded_density);
+        w.u64(self.n_excluded_domain);
+        w.u64(self.n_active);
+        let f = &self.fluid;
+        w.vectors(&f.pos);
+        w.vectors(&f.vel);
+        w.reals(&f.rho);
+        w.u32s(&f.id);
+        w.flags(&f.excluded);
+        w.vectors(&f.pos_saved);
+        w.vectors(&f.vel_saved);
+        w.reals(&f.rho_saved);
+        let k = &self.walls;
+        w.vectors(&k.pos);
+        w.vectors(&k.vel);
+        w.reals(&k.rho);
+        w.reals(&k.rho_saved);
+        w.u32s(&k.id);
+        w.vectors(&k.normal);
+        w.vectors(&k.wall_vel);
+        w.vectors(&k.pos0);
+        w.vectors(&k.normal0);
+        w.u32s(&k.group);
+        w.vectors(&k.wall_acc);
+    }
+
+    /// A copy of the solver's current state.
+    pub fn of<K, D, B, Vi, G>(s: &Solver<V, K, D, B, Vi, G>) -> Self
+    where
+        K: Kernel,
+        D: DensityDiffusion<V>,
+        B: WallModel<V>,
+        Vi: Viscosity<V>,
+        G: BodyForce<V>,
+    {
+        let (f, k) = (&s.fluid, &s.walls);
+        Self {
+            time: s.time,
+            step: s.step,
+            dt_limit: s.dt_limit.map_or((0, 0.0), |dt| (1, dt)),
+            verlet_count: s.verlet_count,
+            last_dt: s.last_dt,
+            n_excluded_density: s.n_excluded_density as u64,
+            n_excluded_domain: s.n_excluded_domain as u64,
+            n_active: f.n_active as u64,
+            fluid: SavedFluid {
+                pos: f.pos.clone(),
+                vel: f.vel.clone(),
+                rho: f.rho.clone(),
+                id: f.id.clone(),
+                excluded: f.excluded.clone(),
+                pos_saved: f.pos_saved.clone(),
+                vel_saved: f.vel_saved.clone(),
+                rho_saved: f.rho_saved.clone(),
+            },
+            walls: SavedWalls {
+                pos: k.pos.clone(),
+                vel: k.vel.clone(),
+                rho: k.rho.clone(),
+                rho_saved: k.rho_saved.clone(),
+                id: k.id.clone(),
+                normal: k.normal.clone(),
+                wall_vel: k.wall_vel.clone(),
+                pos0: k.pos0.clone(),
+                normal0: k.normal0.clone(),
+                group: k.group.clone(),
+                wall_acc: k.wall_acc.clone(),
+            },
+        }
+    }
+
+    /// Copies the state into the solver. The arrays must have the solver's lengths (as
+    /// [`Saved::read`] and [`Saved::of`] make them), and the counts must fit `usize` (as the
+    /// checks make sure); the solver's arrays are overwritten in place, so their capacities, which
+    /// the allocation-free step relies on, do not change.
+    pub fn copy_into<K, D, B, Vi, G>(&self, s: &mut Solver<V, K, D, B, Vi, G>)
+    where
+        K: Kernel,
+        D: DensityDiffusion<V>,
+        B: WallModel<V>,
+        Vi: Viscosity<V>,
+        G: BodyForce<V>,
+    {
+        s.time = self.time;
+        s.step = self.step;
+        s.dt_limit = (self.dt_limit.0 == 1).then_some(self.dt_limit.1);
+        s.verlet_count = self.verlet_count;
+        s.last_dt = self.last_dt;
+        s.n_excluded_density = self.n_excluded_density as usize;
+        s.n_excluded_domain = self.n_excluded_domain as usize;
+        let (f, src) = (&mut s.fluid, &self.fluid);
+        f.n_active = self.n_active as usize;
+        f.pos.copy_from_slice(&src.pos);
+        f.vel.copy_from_slice(&src.vel);
+        f.rho.copy_from_slice(&src.rho);
+        f.id.copy_from_slice(&src.id);
+        f.excluded.copy_from_slice(&src.excluded);
+        f.pos_saved.copy_from_slice(&src.pos_saved);
+        f.vel_saved.copy_from_slice(&src.vel_saved);
+        f.rho_saved.copy_from_slice(&src.rho_saved);
+        let (k, src) = (&mut s.walls, &self.walls);
+        k.pos.copy_from_slice(&src.pos);
+        k.vel.copy_from_slice(&src.vel);
+        k.rho.copy_from_slice(&src.rho);
+        k.rho_saved.copy_from_slice(&src.rho_saved);
+        k.id.copy_from_slice(&src.id);
+        k.normal.copy_from_slice(&src.normal);
+        k.wall_vel.copy_from_slice(&src.wall_vel);
+        k.pos0.copy_from_slice(&src.pos0);
+        k.normal0.copy_from_slice(&src.normal0);
+        k.group.copy_from_slice(&src.group);
+        k.wall_acc.copy_from_slice(&src.wall_acc);
+    }
+}
