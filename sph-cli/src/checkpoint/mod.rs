@@ -7,6 +7,7 @@ mod file;
 mod hash;
 mod manifest;
 mod state;
+mod validate;
 
 pub use file::{
     decode_checkpoint, encode_checkpoint, read_checkpoint, write_checkpoint, Checkpoint, CHECKPOINT_FILE,
