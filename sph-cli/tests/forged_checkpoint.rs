@@ -1,0 +1,277 @@
+//! `sph run --resume DIR` with a forged `checkpoint.bin`: a file whose checksum was recomputed
+//! after a field was changed to a value no run reaches. Each is refused with exit status 2 and a
+//! message naming the field, and every file in DIR stays byte-identical.
+//!
+//! NOTE: the run-state cases (`forged_run_state_...`) fail until `sph-cli/src/resume.rs` calls
+//! `checkpoint.run.validate(&manifest.name)` (`RunState::validate`), which the lead wires in: today
+//! a forged run state is either refused with another message (a NaN time, by the solver's time
+//! check) or used (a series name `../x.vtu`, a zero CSV length, ...), which changes the folder.
+//! The solver-state cases are enforced by `Solver::restore_state` and pass already.
+
+use sph_cli::checkpoint::{decode_checkpoint, encode_checkpoint, Checkpoint, RunState};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The small dam break with probes of `tests/resume.rs`: 120 fluid and 148 wall particles, one
+/// wall group (the tank).
+const CASE: &str = r#"(
+    name: "tiny",
+    dimension: 2,
+    dp: 0.02,
+    sound_speed: CoefSound(coef: 20.0),
+    time: (end: 0.06, output_interval: 0.01),
+    geometry: (
+        fluid: [(min: [0.0, 0.0], max: [0.2, 0.24], hydrostatic: true)],
+        tanks: [(min: [0.0, 0.0], max: [0.6, 0.4], layers: 2)],
+    ),
+    probes: (
+        interval: 0.004,
+        pressure: [(name: "p", at: [0.1, 0.05])],
+        velocity: [(name: "u", at: [0.1, 0.15])],
+        elevation: [(name: "g", at: [0.1])],
+    ),
+)
+"#;
+
+fn sph(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sph"))
+        .args(args)
+        .output()
+        .expect("the sph binary runs")
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// A run of the case stopped at 0.02 s with a checkpoint: a fresh folder with the case file
+/// `tiny.ron` and the run folder `b`.
+fn stopped(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sph-forged-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let case = dir.join("tiny.ron");
+    std::fs::write(&case, CASE).unwrap();
+    let out = sph(&[
+        "run",
+        s(&case),
+        "--quiet",
+        "--out",
+        s(&dir.join("b")),
+        "--stop-at",
+        "0.02",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    dir
+}
+
+/// A copy of the stopped run folder `dir/b` as `dir/tag`, for one forgery (so that a forgery
+/// that is not refused cannot spoil the next).
+fn copy_of_run(dir: &Path, tag: &str) -> PathBuf {
+    let to = dir.join(tag);
+    let _ = std::fs::remove_dir_all(&to);
+    std::fs::create_dir_all(&to).unwrap();
+    for e in std::fs::read_dir(dir.join("b")).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, to.join(p.file_name().unwrap())).unwrap();
+    }
+    to
+}
+
+/// Every file in `dir`, by name, with its bytes.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .map(|p| {
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn checkpoint(dir: &Path) -> Checkpoint {
+    decode_checkpoint(&std::fs::read(dir.join("checkpoint.bin")).unwrap()).unwrap()
+}
+
+/// Writes `run` and `solver` as DIR's checkpoint (a valid checksum), resumes, and asserts the
+/// refusal: exit status 2, no panic, an `error:` line with `message`, no file changed.
+fn assert_refused(dir: &Path, run: &RunState, solver: &[u8], message: &str) {
+    std::fs::write(dir.join("checkpoint.bin"), encode_checkpoint(run, solver)).unwrap();
+    let before = files(dir);
+    let out = sph(&["run", "--resume", s(dir), "--quiet"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{message}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        err.lines()
+            .any(|l| l.starts_with("error: ") && l.contains(message)),
+        "the message lacks `{message}`:\n{err}"
+    );
+    assert!(
+        files(dir) == before,
+        "a refused resume ({message}) changed a file in the folder"
+    );
+}
+
+/// Where the solver state's fields lie, found by walking its own length prefixes in the order
+/// `Solver::save_state` writes them (sph-solver/src/checkpoint/saved.rs), in 2D: the walk must
+/// end exactly at the end of the state, which checks that this test reads the format right.
+struct Layout {
+    time: usize,
+    step: usize,
+    /// Start of each array's elements, by name.
+    arrays: BTreeMap<&'static str, usize>,
+}
+
+fn layout(solver: &[u8]) -> Layout {
+    let u64_at = |at: usize| u64::from_le_bytes(solver[at..at + 8].try_into().unwrap()) as usize;
+    assert_eq!(&solver[..8], b"SPHSTATE");
+    assert_eq!(
+        u32::from_le_bytes(solver[8..12].try_into().unwrap()),
+        2,
+        "format version 2"
+    );
+    // the combination's description, then the four constants
+    let time = 12 + 8 + u64_at(12) + 8 + 4 * 8;
+    let step = time + 8;
+    // step, limit flag and value, Verlet count, last step, the two exclusion counts, n_active
+    let mut at = step + 8 + 4 + 8 + 4 + 8 + 8 + 8 + 8;
+    let (v, r, u, f) = (16, 8, 4, 1);
+    let mut arrays = BTreeMap::new();
+    for (name, size) in [
+        ("fluid.pos", v),
+        ("fluid.vel", v),
+        ("fluid.rho", r),
+        ("fluid.id", u),
+        ("fluid.excluded", f),
+        ("fluid.pos_saved", v),
+        ("fluid.vel_saved", v),
+        ("fluid.rho_saved", r),
+        ("walls.pos", v),
+        ("walls.vel", v),
+        ("walls.rho", r),
+        ("walls.rho_saved", r),
+        ("walls.id", u),
+        ("walls.normal", v),
+        ("walls.wall_vel", v),
+        ("walls.pos0", v),
+        ("walls.normal0", v),
+        ("walls.group", u),
+        ("walls.wall_acc", v),
+    ] {
+        let n = u64_at(at);
+        arrays.insert(name, at + 8);
+        at += 8 + n * size;
+    }
+    assert_eq!(at, solver.len(), "the walk ends at the end of the solver state");
+    Layout { time, step, arrays }
+}
+
+#[test]
+fn forged_solver_state_is_refused_naming_the_field_and_changes_no_file() {
+    let top = stopped("solver");
+    let good = checkpoint(&top.join("b"));
+    let l = layout(&good.solver);
+    let put = |at: usize, bytes: &[u8]| {
+        let mut v = good.solver.clone();
+        v[at..at + bytes.len()].copy_from_slice(bytes);
+        v
+    };
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        (
+            "time",
+            put(l.time, &f64::NAN.to_le_bytes()),
+            "invalid solver state: time = NaN",
+        ),
+        (
+            "neg-time",
+            put(l.time, &(-1e300f64).to_le_bytes()),
+            "invalid solver state: time = -1e300",
+        ),
+        (
+            "step",
+            put(l.step, &u64::MAX.to_le_bytes()),
+            "step = 18446744073709551615",
+        ),
+        (
+            "group",
+            put(l.arrays["walls.group"] + 3 * 4, &99u32.to_le_bytes()),
+            "walls.group[3] = 99: the case has 1 wall group",
+        ),
+        (
+            "id",
+            put(l.arrays["fluid.id"], &u32::MAX.to_le_bytes()),
+            "fluid.id[0] = 4294967295: not an id of this case",
+        ),
+        (
+            "rho",
+            put(l.arrays["fluid.rho"] + 2 * 8, &f64::NAN.to_le_bytes()),
+            "fluid.rho[2] = NaN",
+        ),
+        (
+            "excluded",
+            put(l.arrays["fluid.excluded"], &[1]),
+            "fluid.excluded[0] = true",
+        ),
+    ];
+    for (tag, solver, message) in &cases {
+        let dir = copy_of_run(&top, tag);
+        assert_refused(&dir, &good.run, solver, message);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    // the control: the same folder with its own checkpoint written the same way resumes
+    let dir = copy_of_run(&top, "control");
+    std::fs::write(
+        dir.join("checkpoint.bin"),
+        encode_checkpoint(&good.run, &good.solver),
+    )
+    .unwrap();
+    let out = sph(&["run", "--resume", s(&dir), "--quiet"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let _ = std::fs::remove_dir_all(&top);
+}
+
+/// Fails until resume.rs calls `RunState::validate` (see the note at the top).
+#[test]
+fn forged_run_state_is_refused_naming_the_field_and_changes_no_file() {
+    let top = stopped("run");
+    let good = checkpoint(&top.join("b"));
+    type Forge = fn(&mut RunState);
+    let cases: [(&str, Forge, &str); 7] = [
+        ("nan-time", |r| r.time = f64::NAN, "run state: time = NaN"),
+        ("neg-time", |r| r.time = -1e300, "run state: time = -1e300"),
+        (
+            "next",
+            |r| r.next_output = f64::NAN,
+            "run state: next_output = NaN",
+        ),
+        (
+            "name",
+            |r| r.series[1].1 = "../x.vtu".into(),
+            "run state: series[1].name = \"../x.vtu\"",
+        ),
+        (
+            "series-time",
+            |r| r.series[1].0 = f64::NAN,
+            "run state: series[1].time = NaN",
+        ),
+        ("globals", |r| r.globals_bytes = 0, "run state: globals_bytes = 0"),
+        (
+            "probes",
+            |r| r.probes.as_mut().unwrap().next = f64::NAN,
+            "run state: probes.next = NaN",
+        ),
+    ];
+    for (tag, forge, message) in cases {
+        let dir = copy_of_run(&top, tag);
+        let mut run = good.run.clone();
+        forge(&mut run);
+        assert_refused(&dir, &run, &good.solver, message);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    let _ = std::fs::remove_dir_all(&top);
+}
