@@ -215,7 +215,7 @@ impl CylinderShape {
     }
 
     /// Ring `j` of the side wall: `R - (j + 1/2) dp` (solid) or `R + (j + 1/2) dp` (tank).
-    fn side_radius(&self, j: u32, dp: f64) -> f64 {
+    pub(super) fn side_radius(&self, j: u32, dp: f64) -> f64 {
         let off = (j as f64 + 0.5) * dp;
         if self.inside {
             self.radius + off

@@ -1,21 +1,28 @@
 //! Case files: parsing (RON), validation with the field and its line, derived constants and the
 //! particle geometry.
 
+mod count;
 mod cylinder;
+mod flow_speed;
 mod geometry;
 mod locate;
+pub mod memory;
 mod motion;
 pub mod normals;
+mod overlaps;
 mod probes;
+mod run_name;
 mod schema;
 pub mod taylor_green;
 
 #[cfg(test)]
 mod periodic_tests;
 
+pub use count::{count_items, cylinder_count, ItemCount};
 pub use cylinder::{ring, CylinderShape};
-pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, BuiltParticles};
+pub use geometry::{fill_box, hydrostatic_density, lattice_count, tank_walls, BuiltParticles, TankLattice};
 pub use locate::locate;
+pub use run_name::{check_run_name, MAX_RUN_NAME_BYTES};
 pub use schema::*;
 
 use crate::params::Integrator;
@@ -126,8 +133,11 @@ pub fn parse_case(src: &str, file: &str, default_name: &str) -> Result<Setup, Ca
 }
 
 /// Parses a case file's text into a [`Case`] without validating it (for callers that change
-/// fields before [`prepare`]); an empty name becomes `default_name`.
+/// fields before [`prepare`]); an empty name becomes `default_name`, which must then pass
+/// [`check_run_name`]. A UTF-8 byte-order mark (U+FEFF) at the start of the text is skipped;
+/// it takes no column, so positions in errors stay those an editor shows.
 pub fn read_case(src: &str, file: &str, default_name: &str) -> Result<Case, CaseError> {
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let mut case: Case = ron::Options::default()
         .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
         .from_str(src)
@@ -138,6 +148,16 @@ pub fn read_case(src: &str, file: &str, default_name: &str) -> Result<Case, Case
             message: e.code.to_string(),
         })?;
     if case.name.is_empty() {
+        if let Err(why) = check_run_name(default_name) {
+            return Err(CaseError::Invalid {
+                file: file.to_string(),
+                field: "name".into(),
+                location: None,
+                reason: format!(
+                    "the case gives no `name`, so the run is named after the file's stem, which {why}: give the case a `name:`"
+                ),
+            });
+        }
         case.name = default_name.to_string();
     }
     Ok(case)
@@ -202,7 +222,11 @@ fn pad(v: &[f64]) -> [f64; 3] {
 
 /// Validates a parsed case and builds its particles.
 pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError> {
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let ck = Checker { src, file };
+    if let Err(why) = check_run_name(&case.name) {
+        return Err(ck.fail("name", format!("the case's name {why}")));
+    }
     let dim = case.dimension as usize;
     if dim != 2 && dim != 3 {
         return Err(ck.fail("dimension", format!("must be 2 or 3 (got {})", case.dimension)));
@@ -334,6 +358,7 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
             ),
         ));
     }
+    check_run_limits(&ck, &case.run_limits)?;
 
     for (i, z) in case.damping.iter().enumerate() {
         let f = format!("damping[{i}]");
@@ -426,6 +451,8 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
             return Err(ck.fail(&f, MDBC_ONE_LAYER.into()));
         }
     }
+    overlaps::check_fluid_boxes(&ck, &geo.fluid, dp, dim)?;
+    check_size(&ck, &case, &cylinders, dim, h)?;
     let circular_tanks: Vec<&CylinderShape> = cylinders.iter().filter(|c| c.inside).collect();
     let solids: Vec<&CylinderShape> = cylinders.iter().filter(|c| !c.inside).collect();
     // fluid inside a tank: a box tank's inner box or a circular tank's bounding box
@@ -479,6 +506,7 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
             coef * (g_mag * depth).sqrt()
         }
     };
+    flow_speed::check_sound_speed(&ck, geo, c0, g_mag, fluid_hi[dim - 1] - fluid_lo[dim - 1])?;
     let b = case.rho0 * c0 * c0 / crate::eos::GAMMA;
     let mass = case.rho0 * dp.powi(dim as i32);
 
@@ -639,7 +667,13 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
         parts.wall_group.resize(parts.wall_pos.len(), group);
         group += 1;
     }
-    check_overlap(&ck, &parts, dp, dim)?;
+    let group_fields: Vec<String> = (0..geo.tanks.len())
+        .map(|i| format!("geometry.tanks[{i}]"))
+        .chain((0..geo.walls.len()).map(|i| format!("geometry.walls[{i}]")))
+        .chain((0..geo.cylinders.len()).map(|i| format!("geometry.cylinders[{i}]")))
+        .collect();
+    overlaps::check_walls(&ck, &parts, &group_fields, dp, dim)?;
+    overlaps::check_fluid_walls(&ck, &parts, dp, dim)?;
     // where fluid can ever be: inside a tank (open tops reach up) or a circular tank, or anywhere
     // without tanks; never inside a solid cylinder
     let reachable = |x: &[f64; 3]| {
@@ -709,7 +743,8 @@ pub fn prepare(mut case: Case, src: &str, file: &str) -> Result<Setup, CaseError
     }
     if let Some(p) = &mut case.probes {
         let names: Vec<String> = wall_groups.iter().map(|g| g.name.clone()).collect();
-        probes::check_probes(&ck, p, &names, dim, domain_min[dim - 1], domain_max[dim - 1])?;
+        let span = (domain_min[dim - 1], domain_max[dim - 1]);
+        probes::check_probes(&ck, p, &names, dim, span, dp, case.run_limits.max_particles)?;
     }
     let n_total = parts.fluid_pos.len() + parts.wall_pos.len();
     if n_total >= u32::MAX as usize / 2 {
@@ -825,52 +860,79 @@ fn default_domain(parts: &BuiltParticles, dim: usize, h: f64) -> ([f64; 3], [f64
     (lo, hi)
 }
 
-/// A fluid particle closer than `dp/2` to a wall particle means a fluid box overlaps a wall.
-fn check_overlap(ck: &Checker<'_>, parts: &BuiltParticles, dp: f64, dim: usize) -> Result<(), CaseError> {
-    if parts.wall_pos.is_empty() {
+/// `run_limits`: at least one particle and one step, a lost fraction in `[0, 1]`.
+fn check_run_limits(ck: &Checker<'_>, lim: &RunLimits) -> Result<(), CaseError> {
+    if lim.max_particles < 1 {
+        return Err(ck.fail(
+            "run_limits.max_particles",
+            "must be at least 1: a case has fluid (got 0)".into(),
+        ));
+    }
+    if lim.max_steps < 1 {
+        return Err(ck.fail(
+            "run_limits.max_steps",
+            "must be at least 1: a run takes a step (got 0)".into(),
+        ));
+    }
+    let f = lim.max_lost_fraction;
+    if !(f.is_finite() && (0.0..=1.0).contains(&f)) {
+        return Err(ck.fail(
+            "run_limits.max_lost_fraction",
+            format!("must be a fraction of the fluid particles, in [0, 1] (got {f})"),
+        ));
+    }
+    Ok(())
+}
+
+/// The case's size from its geometry, before any particle is built ([`count_items`]): refused
+/// over `run_limits.max_particles`, over what the build's `u32` indices support, or when the
+/// estimated memory ([`memory::estimated_bytes`]) exceeds the machine's available memory. The
+/// error is at the item with the most particles.
+fn check_size(
+    ck: &Checker<'_>,
+    case: &Case,
+    cylinders: &[CylinderShape],
+    dim: usize,
+    h: f64,
+) -> Result<(), CaseError> {
+    let dp = case.dp;
+    let items = count_items(&case.geometry, cylinders, dp, dim);
+    let total: f64 = items.iter().map(|i| i.count).sum();
+    let Some(biggest) = items.iter().max_by(|a, b| a.count.total_cmp(&b.count)) else {
         return Ok(());
-    }
-    // bin the walls in cells of side dp and look in the neighbouring cells
-    use std::collections::HashMap;
-    let key = |p: &[f64; 3]| -> [i64; 3] {
-        let mut k = [0i64; 3];
-        for d in 0..dim {
-            k[d] = (p[d] / dp).floor() as i64;
-        }
-        k
     };
-    let mut bins: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
-    for (i, w) in parts.wall_pos.iter().enumerate() {
-        bins.entry(key(w)).or_default().push(i);
+    let bytes = memory::estimated_bytes(total, dim, case.ddt.scheme, 2.0 * h / dp);
+    let size = format!(
+        "the case would build {} particles ({} of them in this item) at dp = {dp} m, about {} of memory",
+        memory::format_count(total),
+        memory::format_count(biggest.count),
+        memory::format_bytes(bytes),
+    );
+    let max = case.run_limits.max_particles;
+    if total > max as f64 {
+        return Err(ck.fail(
+            &biggest.field,
+            format!("{size}: more than run_limits.max_particles = {max}; raise dp, shrink the item or raise the limit"),
+        ));
     }
-    let lim2 = (0.5 * dp) * (0.5 * dp);
-    let range = |d: usize| if d < dim { -1i64..=1 } else { 0..=0 };
-    for (i, p) in parts.fluid_pos.iter().enumerate() {
-        let k = key(p);
-        for dz in range(2) {
-            for dy in range(1) {
-                for dx in range(0) {
-                    if let Some(list) = bins.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
-                        for &w in list {
-                            let q = parts.wall_pos[w];
-                            let r2: f64 = (0..dim).map(|d| (p[d] - q[d]).powi(2)).sum();
-                            if r2 < lim2 {
-                                let b = parts.fluid_box[i];
-                                return Err(ck.fail(
-                                    &format!("geometry.fluid[{b}]"),
-                                    format!(
-                                        "overlaps a wall: the fluid particle at {:?} is {:.3} dp from the wall particle at {:?}",
-                                        &p[..dim],
-                                        r2.sqrt() / dp,
-                                        &q[..dim]
-                                    ),
-                                ));
-                            }
-                        }
-                    }
-                }
-            }
-        }
+    // particle indices are u32, with room for the periodic images
+    let supported = (u32::MAX / 2) as f64;
+    if total >= supported {
+        return Err(ck.fail(
+            &biggest.field,
+            format!(
+                "{size}: more than this build supports ({supported} particles); raise dp or shrink the item"
+            ),
+        ));
+    }
+    if let Some(why) = memory::memory_shortfall(bytes, memory::available_memory()) {
+        return Err(ck.fail(
+            &biggest.field,
+            format!(
+                "the case would build {} particles at dp = {dp} m, {why}; raise dp or shrink the item",
+                memory::format_count(total)
+            ),
+        ));
     }
     Ok(())
 }

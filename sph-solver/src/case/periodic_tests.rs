@@ -109,9 +109,10 @@ fn bad_vortices_are_named() {
             "(min: [0.0, 0.0], max: [1.0, 1.0], taylor_green: 1.0, velocity: [1.0, 0.0])",
             "remove `velocity`",
         ),
-        // p reaches -rho0 U^2 / 2 = -5e5 Pa at U = 31.6 m/s, below -B = -1.43e5 Pa
+        // p reaches -rho0 U^2 / 2 = -5e4 Pa at U = 10 m/s, below -B = -rho0 c0^2 / 7 = -1.43e4 Pa
+        // at c0 = 10 m/s (a U above c0 is refused earlier, at `sound_speed`, as Mach above 1)
         (
-            "(min: [0.0, 0.0], max: [1.0, 1.0], taylor_green: 31.6)",
+            "(min: [0.0, 0.0], max: [1.0, 1.0], taylor_green: 10.0)",
             "too fast for c0",
         ),
     ];

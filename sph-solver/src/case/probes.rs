@@ -4,15 +4,18 @@ use super::{CaseError, Checker, ProbeSettings};
 use crate::probe::velocity_suffixes;
 use std::collections::HashMap;
 
-/// Checks the probes against the dimension and the domain's vertical extent `[bottom, top]` (the
-/// default range of a gauge).
+/// Checks the probes against the dimension and the domain's vertical extent `(bottom, top)` (the
+/// default range of a gauge, and the most it may search: no fluid is outside it). A gauge
+/// samples its line every `dp/2` ([`crate::probe`]), so its range also bounds the walk: one over
+/// `max_particles dp` long (more samples than twice the particles the case may hold) is refused.
 pub(super) fn check_probes(
     ck: &Checker<'_>,
     probes: &mut ProbeSettings,
     groups: &[String],
     dim: usize,
-    bottom: f64,
-    top: f64,
+    (bottom, top): (f64, f64),
+    dp: f64,
+    max_particles: u64,
 ) -> Result<(), CaseError> {
     ck.positive("probes.interval", probes.interval)?;
     // every column name with the field that produced it, to report a clash at the second one
@@ -78,6 +81,30 @@ pub(super) fn check_probes(
             }
         }
         let (from, to) = (g.from.unwrap_or(bottom), g.to.unwrap_or(top));
+        let tol = 1e-9 * dp;
+        for (key, v, outside) in [("from", from, from < bottom - tol), ("to", to, to > top + tol)] {
+            if outside {
+                return Err(ck.fail(
+                    &format!("{f}.{key}"),
+                    format!(
+                        "{v} m lies outside the domain's vertical extent {bottom} m to {top} m: no fluid is there \
+                         (fluid leaving the domain is excluded), and the gauge would sample every dp/2 of it"
+                    ),
+                ));
+            }
+        }
+        let samples = (to - from) / (0.5 * dp);
+        if samples > 2.0 * max_particles as f64 {
+            return Err(ck.fail(
+                &f,
+                format!(
+                    "the gauge samples its {} m every dp/2 = {} m, {samples:.3e} points per sample: more than twice \
+                     run_limits.max_particles = {max_particles}; give `from` and `to` around the free surface",
+                    to - from,
+                    0.5 * dp
+                ),
+            ));
+        }
         if to <= from {
             let field = if g.to.is_some() { "to" } else { "from" };
             return Err(ck.fail(

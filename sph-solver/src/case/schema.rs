@@ -72,6 +72,51 @@ pub struct Case {
     /// (default: none; docs/probes.md).
     #[serde(default)]
     pub probes: Option<ProbeSettings>,
+    /// Bounds on the run's size and health (default: [`RunLimits::default`]).
+    #[serde(default)]
+    pub run_limits: RunLimits,
+}
+
+/// Bounds a case sets on its own run, so that a mistyped value is refused instead of exhausting
+/// the machine (docs/case-format.md, `run_limits`). Each field has its default, so any subset may
+/// be given.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RunLimits {
+    /// Most particles (fluid and wall) the case may build (default 50 000 000); the count is
+    /// taken from the geometry before anything is allocated. At least 1.
+    #[serde(default = "default_max_particles")]
+    pub max_particles: u64,
+    /// Most time steps a run may take (default 1 000 000 000); used by the CLI, which refuses a
+    /// run whose step estimate exceeds it and stops one that reaches it. At least 1.
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u64,
+    /// Largest fraction of the fluid particles a run may lose (excluded for leaving the domain or
+    /// the density limits) before the CLI stops it as failed (default 0.1); in `[0, 1]`.
+    #[serde(default = "default_max_lost_fraction")]
+    pub max_lost_fraction: f64,
+}
+
+impl Default for RunLimits {
+    fn default() -> Self {
+        Self {
+            max_particles: default_max_particles(),
+            max_steps: default_max_steps(),
+            max_lost_fraction: default_max_lost_fraction(),
+        }
+    }
+}
+
+fn default_max_particles() -> u64 {
+    50_000_000
+}
+
+fn default_max_steps() -> u64 {
+    1_000_000_000
+}
+
+fn default_max_lost_fraction() -> f64 {
+    0.1
 }
 
 fn default_rho0() -> f64 {

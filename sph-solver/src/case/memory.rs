@@ -1,0 +1,142 @@
+//! The memory a case's run needs, estimated from its particle count before anything is built,
+//! and the memory the machine has for it.
+
+use super::DdtScheme;
+
+/// Bytes per particle of the solver's arrays (`sph-solver/src/particles.rs`, `solver.rs`),
+/// with `V` a vector of `dim` `f64` (`8 dim` bytes):
+/// - the particle itself, taken as a wall particle's, the larger: position, velocity, ghost
+///   vector, wall velocity and acceleration, built position and ghost vector (`7 V`), density,
+///   pressure, density rate, saved density, weight (`5 x 8`), id and group (`2 x 4`): 216 B in
+///   3D, 160 B in 2D (a fluid particle's `5 V + 4 x 8 + 4 + 1` is less);
+/// - what the solver keeps beside each fluid particle: the diffusion gradient, the shift's
+///   `delta r` and `delta v`, the sort scratch vector (`4 V`), the shifted density, the shift's
+///   density and the scratch real (`3 x 8`), scratch index, order and flag (`4 + 4 + 1`): 129 B in
+///   3D, 97 B in 2D (all counted, whether the scheme uses them or not);
+/// - the cell grid's cell and order per particle (`2 x 4`);
+/// - the case's built particles, kept beside the solver's: position and velocity as `[f64; 3]`,
+///   density and box (`2 x 24 + 2 x 8`): 64 B.
+///
+/// These sum to 417 B in 3D and 329 B in 2D. The whole state measured in 3D is about 627 B per
+/// particle: the 210 B more are the build's transients (each wall particle's ghost candidates,
+/// the overlap checks' cell hash), the output snapshot's copy and allocator slack, and are added
+/// in both dimensions ([`STATE_OVERHEAD`]).
+pub fn state_bytes(dim: usize) -> f64 {
+    let v = 8.0 * dim as f64;
+    let particle = 7.0 * v + 5.0 * 8.0 + 2.0 * 4.0;
+    let beside = 4.0 * v + 3.0 * 8.0 + 9.0;
+    let grid = 8.0;
+    let built = 2.0 * 24.0 + 2.0 * 8.0;
+    particle + beside + grid + built + STATE_OVERHEAD
+}
+
+/// The measured 3D state (627 B per particle) less the arrays [`state_bytes`] counts (417 B).
+pub const STATE_OVERHEAD: f64 = 210.0;
+
+/// Bytes per particle of the neighbour list Antuono and Green keep
+/// (`sph-solver/src/neighbour_list.rs`): `stride` entries of a `u32` index and an offset vector
+/// (24 B in 2D, 32 B in 3D, with alignment), the stride
+/// `ceil(1.5 x the lattice sites within 2h) + 4` where the fluid is not compressed
+/// (docs/performance.md: 1.0 KB per particle in 2D at `h = sqrt(2) dp`, 8.5 KB in 3D at
+/// `h = sqrt(3) dp`); zero for the schemes without it. A compressed region grows it later.
+pub fn neighbour_list_bytes(dim: usize, scheme: DdtScheme, support_over_dp: f64) -> f64 {
+    if !matches!(scheme, DdtScheme::Antuono | DdtScheme::Green) {
+        return 0.0;
+    }
+    let entry = if dim == 2 {
+        std::mem::size_of::<(u32, glam::DVec2)>()
+    } else {
+        std::mem::size_of::<(u32, glam::DVec3)>()
+    };
+    crate::neighbour_list::initial_stride(dim, support_over_dp) as f64 * entry as f64
+}
+
+/// The estimated bytes of a run of `count` particles: `count` times [`state_bytes`] plus
+/// [`neighbour_list_bytes`] (the list counted for every particle, walls too: an upper bound).
+/// `support_over_dp` is the kernel support `2h` over `dp`.
+pub fn estimated_bytes(count: f64, dim: usize, scheme: DdtScheme, support_over_dp: f64) -> f64 {
+    count * (state_bytes(dim) + neighbour_list_bytes(dim, scheme, support_over_dp))
+}
+
+/// Why `bytes` do not fit in `available` (`None`: unknown, no check), else `None`.
+pub fn memory_shortfall(bytes: f64, available: Option<u64>) -> Option<String> {
+    let avail = available? as f64;
+    (bytes > avail).then(|| {
+        format!(
+            "about {} of solver state, more than the {} of memory available (MemAvailable)",
+            format_bytes(bytes),
+            format_bytes(avail)
+        )
+    })
+}
+
+/// The memory available to a new process: `MemAvailable` of /proc/meminfo on Linux; `None`
+/// elsewhere or when it cannot be read (the check is then skipped).
+pub fn available_memory() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    kib.checked_mul(1024)
+}
+
+/// `bytes` in B, KB, MB, GB or TB (powers of 1000), three significant figures; beyond, in
+/// scientific notation.
+pub fn format_bytes(bytes: f64) -> String {
+    let units = ["B", "KB", "MB", "GB", "TB"];
+    let mut v = bytes;
+    for u in units {
+        if v < 1000.0 {
+            return format!("{v:.3} {u}");
+        }
+        v /= 1000.0;
+    }
+    format!("{bytes:.3e} B")
+}
+
+/// A particle count as an integer up to 10^15, in scientific notation beyond.
+pub fn format_count(n: f64) -> String {
+    if n < 1e15 {
+        format!("{n:.0}")
+    } else {
+        format!("{n:.3e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The parts of the documentation: 417 B of arrays plus 210 B in 3D (the measured 627 B),
+    /// 329 + 210 in 2D.
+    #[test]
+    fn state_bytes_are_the_documented_sums() {
+        assert_eq!(state_bytes(3), 627.0);
+        assert_eq!(state_bytes(2), 539.0);
+    }
+
+    /// docs/performance.md's figures: 42 entries of 24 B in 2D at h = sqrt(2) dp (1.0 KB), and
+    /// about 266 entries of 32 B in 3D at h = sqrt(3) dp (8.5 KB); none for Fourtakas.
+    #[test]
+    fn neighbour_list_matches_the_measured_figures() {
+        let two = neighbour_list_bytes(2, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
+        assert_eq!(two, 42.0 * 24.0);
+        let three = neighbour_list_bytes(3, DdtScheme::Green, 2.0 * 3f64.sqrt());
+        assert!((three - 8.5e3).abs() < 0.01 * 8.5e3, "{three}");
+        assert_eq!(
+            neighbour_list_bytes(3, DdtScheme::Fourtakas, 2.0 * 3f64.sqrt()),
+            0.0
+        );
+    }
+
+    /// A million 3D Antuono particles need about 9.1 GB (627 B + 8.5 KB each): refused with 8 GB
+    /// available, accepted with 16 GB, unchecked when the memory is unknown.
+    #[test]
+    fn shortfall_compares_with_the_available_memory() {
+        let bytes = estimated_bytes(1e6, 3, DdtScheme::Antuono, 2.0 * 3f64.sqrt());
+        assert!((bytes - 9.1e9).abs() < 0.05e9, "{bytes}");
+        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("9.1 GB do not fit in 8");
+        assert!(why.contains("9.1") && why.contains("8.000 GB"), "{why}");
+        assert_eq!(memory_shortfall(bytes, Some(16_000_000_000)), None);
+        assert_eq!(memory_shortfall(bytes, None), None);
+    }
+}
