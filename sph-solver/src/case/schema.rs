@@ -72,50 +72,29 @@ pub struct Case {
     /// (default: none; docs/probes.md).
     #[serde(default)]
     pub probes: Option<ProbeSettings>,
-    /// Limits on what a run may take (PLACEHOLDER until the case-limits branch lands).
+    /// Bounds on the run's size and health (default: [`RunLimits::default`]).
     #[serde(default)]
     pub run_limits: RunLimits,
 }
 
-/// Limits on what a run may take (PLACEHOLDER until the case-limits branch lands).
+/// Bounds a case sets on its own run, so that a mistyped value is refused instead of exhausting
+/// the machine (docs/case-format.md, `run_limits`). Each field has its default, so any subset may
+/// be given.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RunLimits {
-    /// Most particles.
+    /// Most particles (fluid and wall) the case may build (default 50 000 000); the count is
+    /// taken from the geometry before anything is allocated. At least 1.
     #[serde(default = "default_max_particles")]
     pub max_particles: u64,
-    /// Most steps.
+    /// Most time steps a run may take (default 1 000 000 000); used by the CLI, which refuses a
+    /// run whose step estimate exceeds it and stops one that reaches it. At least 1.
     #[serde(default = "default_max_steps")]
     pub max_steps: u64,
-    /// Largest fraction of the fluid lost.
+    /// Largest fraction of the fluid particles a run may lose (excluded for leaving the domain or
+    /// the density limits) before the CLI stops it as failed (default 0.1); in `[0, 1]`.
     #[serde(default = "default_max_lost_fraction")]
     pub max_lost_fraction: f64,
-}
-
-/// PLACEHOLDER until the case-limits branch lands.
-pub fn check_run_name(name: &str) -> Result<(), String> {
-    let ok = !name.is_empty()
-        && name != "."
-        && name != ".."
-        && name.len() <= 100
-        && name
-            .bytes()
-            .all(|b| b.is_ascii_alphanumeric() || b"-_.".contains(&b));
-    if ok {
-        Ok(())
-    } else {
-        Err(format!("{name:?} is not a plain file name"))
-    }
-}
-
-fn default_max_particles() -> u64 {
-    50_000_000
-}
-fn default_max_steps() -> u64 {
-    1_000_000_000
-}
-fn default_max_lost_fraction() -> f64 {
-    0.1
 }
 
 impl Default for RunLimits {
@@ -126,6 +105,18 @@ impl Default for RunLimits {
             max_lost_fraction: default_max_lost_fraction(),
         }
     }
+}
+
+fn default_max_particles() -> u64 {
+    50_000_000
+}
+
+fn default_max_steps() -> u64 {
+    1_000_000_000
+}
+
+fn default_max_lost_fraction() -> f64 {
+    0.1
 }
 
 fn default_rho0() -> f64 {
