@@ -43,6 +43,13 @@ pub fn prepare(dir: &Path, case: Option<&Path>, changes: ResumeChanges) -> Resul
         message: format!("name: {e}"),
     })?;
     let checkpoint = read_checkpoint(dir)?;
+    checkpoint
+        .run
+        .validate(&manifest.name)
+        .map_err(|message| ResumeError::File {
+            path: dir.join(CHECKPOINT_FILE).display().to_string(),
+            message,
+        })?;
     if checkpoint.run.case_hash != manifest.hash() {
         return Err(ResumeError::File {
             path: dir.join(CHECKPOINT_FILE).display().to_string(),
