@@ -2,11 +2,8 @@
 //! after a field was changed to a value no run reaches. Each is refused with exit status 2 and a
 //! message naming the field, and every file in DIR stays byte-identical.
 //!
-//! NOTE: the run-state cases (`forged_run_state_...`) fail until `sph-cli/src/resume.rs` calls
-//! `checkpoint.run.validate(&manifest.name)` (`RunState::validate`), which the lead wires in: today
-//! a forged run state is either refused with another message (a NaN time, by the solver's time
-//! check) or used (a series name `../x.vtu`, a zero CSV length, ...), which changes the folder.
-//! The solver-state cases are enforced by `Solver::restore_state` and pass already.
+//! The run-state fields are refused by `RunState::validate`, which `resume::prepare` calls before
+//! anything uses them; the solver-state fields by `Solver::restore_state`.
 
 use sph_cli::checkpoint::{decode_checkpoint, encode_checkpoint, Checkpoint, RunState};
 use std::collections::BTreeMap;
