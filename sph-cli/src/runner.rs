@@ -286,23 +286,6 @@ fn run_loop(
             bar.abandon();
             return Err(e);
         }
-        let max_steps = setup.case.run_limits.max_steps;
-        if report.step >= max_steps && sim.time() < t.end - end_eps {
-            // the state is sound: keep it, so the run can go on under a raised limit
-            let saved = match manifest {
-                Some(_) => Some(save(&*sim, manifest, out_dir, &out, probes.as_ref(), &schedule)?),
-                None => None,
-            };
-            bar.abandon();
-            return Err(RunError::StepLimit {
-                step: report.step,
-                time: report.time,
-                max_steps,
-                resume: saved.map(|_| {
-                    format!("; its state is saved: sph run --resume {dir} --max-steps N continues it")
-                }),
-            });
-        }
         if schedule.outputs.due(report.time) {
             out.write(&sim.snapshot(), &sim.diagnostics())?;
             schedule.last_output_time = report.time;
@@ -332,8 +315,23 @@ fn run_loop(
             }
             _ => false,
         };
-        if manifest.is_some() && (due || stop) {
+        // a run that reaches the step limit before its end keeps its sound state (after this
+        // step's output and probe row, as a checkpoint does), to go on under a raised limit
+        let max_steps = setup.case.run_limits.max_steps;
+        let limit = report.step >= max_steps && sim.time() < t.end - end_eps;
+        if manifest.is_some() && (due || stop || limit) {
             checkpoint = Some(save(&*sim, manifest, out_dir, &out, probes.as_ref(), &schedule)?);
+        }
+        if limit {
+            bar.abandon();
+            return Err(RunError::StepLimit {
+                step: report.step,
+                time: report.time,
+                max_steps,
+                resume: checkpoint.map(|_| {
+                    format!("; its state is saved: sph run --resume {dir} --max-steps N continues it")
+                }),
+            });
         }
         if stop {
             interrupted = true;
