@@ -42,6 +42,12 @@ pub(super) fn check_sound_speed(
 ) -> Result<(), CaseError> {
     let (speed, what) = fastest_flow(geo, g, height);
     if c0 < speed {
+        // a mistyped exponent (1e-300) in plain digits would print 300 zeros
+        let c0 = if (1e-3..1e6).contains(&c0) {
+            format!("{c0}")
+        } else {
+            format!("{c0:e}")
+        };
         return Err(ck.fail(
             "sound_speed",
             format!(
