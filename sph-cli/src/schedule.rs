@@ -10,14 +10,16 @@
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Every {
     interval: f64,
-    next: u64,
+    /// The index `k >= 1` of the next event, a whole number held as `f64` so that no time
+    /// overflows it (past `2^53` the indices are the representable whole numbers).
+    next: f64,
 }
 
 impl Every {
     /// The series whose next event is the first multiple of `interval` after `time` (beyond the
     /// tolerance): at `time = 0`, the event at `interval`.
     pub fn after(interval: f64, time: f64) -> Self {
-        let mut e = Self { interval, next: 1 };
+        let mut e = Self { interval, next: 1.0 };
         e.pass(time);
         e
     }
@@ -25,16 +27,15 @@ impl Every {
     /// The series resumed at a recorded next event time `next` (a multiple of `interval`, as
     /// [`Every::next_time`] gave it).
     pub fn resumed(interval: f64, next: f64) -> Self {
-        let k = (next / interval).round();
         Self {
             interval,
-            next: if k >= 1.0 { k as u64 } else { 1 },
+            next: (next / interval).round().max(1.0),
         }
     }
 
-    /// The time of the next event (s).
+    /// The time of the next event (s); infinite once the index has overflowed every `f64`.
     pub fn next_time(&self) -> f64 {
-        self.next as f64 * self.interval
+        self.next * self.interval
     }
 
     fn eps(&self) -> f64 {
@@ -50,21 +51,24 @@ impl Every {
     /// `time + 1e-9 interval`.
     pub fn pass(&mut self, time: f64) {
         let limit = time + self.eps();
-        let q = (limit / self.interval).floor();
-        // the smallest k >= 1 with k interval > limit; the division can round across an integer,
-        // so the candidate is corrected by one either way
-        let mut k = if q.is_finite() && q >= 0.0 {
-            (q as u64).saturating_add(1)
-        } else if q < 0.0 {
-            1
-        } else {
-            u64::MAX
-        };
-        if k > 1 && (k - 1) as f64 * self.interval > limit {
-            k -= 1;
+        // the smallest k >= 1 with k interval > limit; the division can round across a whole
+        // number, so the candidate is corrected by one step either way
+        let mut k = ((limit / self.interval).floor() + 1.0).max(1.0);
+        if k > 1.0 && (k - 1.0) * self.interval > limit {
+            k -= 1.0;
         }
-        if k < u64::MAX && k as f64 * self.interval <= limit {
-            k += 1;
+        // past 2^53, k + 1 is k: step to the next representable whole number instead
+        let mut bumps = 0;
+        while k.is_finite() && k * self.interval <= limit && bumps < 4 {
+            k = if k + 1.0 > k {
+                k + 1.0
+            } else {
+                f64::from_bits(k.to_bits() + 1)
+            };
+            bumps += 1;
+        }
+        if k.is_nan() {
+            k = f64::INFINITY;
         }
         self.next = self.next.max(k);
     }
@@ -114,7 +118,8 @@ mod tests {
         assert!(e.next_time() > 1.0 && e.next_time().is_finite());
         let mut e = Every::after(1e-300, 0.0);
         e.pass(1e10);
-        assert_eq!(e.next, u64::MAX, "saturates");
+        assert!(e.next_time() > 1e10, "past the time: {}", e.next_time());
+        assert!(!e.due(1e10), "no event due at every step");
         let e = Every::after(1e8, 0.0);
         assert!(!e.due(1.0));
     }
