@@ -129,18 +129,20 @@ fn run_writes_valid_vtu_pvd_and_csv() {
 
 #[test]
 fn blow_up_stops_with_diagnosis_and_keeps_outputs() {
-    // the coarse dam break with a speed of sound far below 10 u_max: the step collapses at impact
-    let s = bundled(
+    // the coarse dam break with a speed of sound far below 10 u_max: the step collapses at impact.
+    // A case file with c0 below the flow speed is refused (docs/case-format.md), so the sound
+    // speed is lowered on the built setup, as a library caller may, and the lost-fluid limit is
+    // lifted so that the solver's own diagnosis is the one reported
+    let mut s = bundled(
         "dambreak2d_coarse.ron",
         &[
             ("dp: 0.02,", "dp: 0.04,"),
-            (
-                "sound_speed: CoefSound(coef: 20.0, depth: 2.0)",
-                "sound_speed: C0(3.0)",
-            ),
             ("output_interval: 0.05", "output_interval: 0.02"),
         ],
     );
+    s.c0 = 3.0;
+    s.b = s.case.rho0 * s.c0 * s.c0 / 7.0;
+    s.case.run_limits.max_lost_fraction = 1.0;
     let dir = temp_dir("blowup");
     let err = run(
         &s,
