@@ -3,6 +3,20 @@
 //! Writing a file so that a crash never leaves it half-written ([`write_atomic`]): the SPH run's
 //! output files, checkpoints and manifests (`sph-run`), the plotter's PNG files (`sph-plot`) and
 //! the studies' reports all go through it, so a reader sees either the old file or the new one.
+//!
+//! ```
+//! use sph_atomic_write::write_atomic;
+//!
+//! let dir = std::env::temp_dir().join(format!("sph-atomic-write-doc-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let path = dir.join("globals.csv");
+//! write_atomic(&path, b"time,steps\n0,0\n").unwrap();
+//! write_atomic(&path, b"time,steps\n0,0\n0.1,250\n").unwrap(); // replaces it whole
+//! assert_eq!(std::fs::read(&path).unwrap(), b"time,steps\n0,0\n0.1,250\n");
+//! // nothing else is left in the folder: the temporary file was renamed over the old one
+//! assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+//! # std::fs::remove_dir_all(&dir).unwrap();
+//! ```
 #![warn(missing_docs)]
 
 use std::io::Write;

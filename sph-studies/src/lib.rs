@@ -11,7 +11,26 @@
 //! - [`study`]: still water under every density diffusion scheme and `docs/still-water.md`.
 //!
 //! They check cases and schedule samples with `sph-run` and draw with `sph-plot`.
+//!
+//! The still-water tank of the hydrostatic scene, built and sampled before its first step (the
+//! solver is re-exported as [`sph_solver`]): its fluid starts in hydrostatic balance,
+//! `p = rho0 g (H - z)` (docs/theory.md section 7.2), which the scene's Shepard interpolation
+//! reads back at the tank's centre:
+//!
+//! ```
+//! use sph_studies::sph_solver::build_simulation;
+//! use sph_studies::validate::hydrostatic::{shepard_pressure_2d, tank_case, G, H, RHO0};
+//! use sph_studies::validate::scene::from_text;
+//!
+//! let setup = from_text(&tank_case("Dbc"), "tank.ron", "tank", &[], 1.0).unwrap();
+//! let snapshot = build_simulation(&setup).unwrap().snapshot();
+//! let p = shepard_pressure_2d(&snapshot, [0.5, 0.5], setup.h(), setup.mass());
+//! let expected = RHO0 * G * (H - 0.5);
+//! assert!((p - expected).abs() < 0.01 * expected, "{p} Pa against {expected} Pa");
+//! ```
 #![warn(missing_docs)]
+
+pub use sph_solver;
 
 pub mod study;
 pub mod tradeoff;

@@ -18,34 +18,20 @@
 //!
 //! Each step runs on a rayon worker (`rayon::scope`), as `sph run` drives the solver.
 //!
-//! Run with `cargo bench -p sph-solver --bench dambreak`.
+//! Run with `cargo bench -p sph-bench --bench dambreak`.
 
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use sph_bench::{bundled_case, variant};
 use sph_solver::{build_simulation, parse_case};
 
 /// Steps taken before measuring, to get past the first (start-up) steps.
 const WARM_STEPS: usize = 50;
 
-fn case_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../cases/dambreak2d.ron")
-}
-
-/// The case text with `from` replaced by `to`; panics if `from` is not in it, so that a changed case
-/// file cannot silently turn a variant into a copy of the base case.
-fn variant(src: &str, from: &str, to: &str) -> String {
-    assert!(
-        src.contains(from),
-        "cases/dambreak2d.ron no longer contains `{from}`"
-    );
-    src.replace(from, to)
-}
-
 fn bench_dambreak(c: &mut Criterion) {
-    let path = case_path();
+    let path = bundled_case("dambreak2d.ron");
     let src =
         std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
     let file = path.display().to_string();
