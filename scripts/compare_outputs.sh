@@ -4,7 +4,11 @@
 # binaries, and compares their VTU, PVD and globals CSV files byte for byte.
 #
 #   scripts/compare_outputs.sh BASE_SPH NEW_SPH [WORK_DIR]
+#   VTU=Ascii scripts/compare_outputs.sh ...   # both sides write ASCII VTU files
 #
+# The cases are run as bundled, so each side writes its default VTU encoding. With VTU=Ascii or
+# VTU=Binary the cases get `output: (vtu: ...)`; VTU=Ascii with a BASE_SPH from before that field
+# (which writes ASCII and refuses the field) gives the field to NEW_SPH only.
 # BASE_SPH is, for instance, a release build of the commit before a refactoring
 # (`git worktree add /tmp/base REV && cargo build --release -p sph-cli` there). Each run uses one
 # thread (the results do not depend on the thread count; one thread keeps two builds from
@@ -54,15 +58,28 @@ variant v_verlet 0.05 's/integrator: Symplectic/integrator: Verlet/'
 variant v_c4_laminar 0.05 's/kernel: WendlandC2/kernel: WendlandC4/' 's/Artificial(alpha: 0.02)/Laminar(nu: 0.000001)/'
 variant v_cubic_inviscid 0.05 's/kernel: WendlandC2/kernel: CubicSpline/' 's/Artificial(alpha: 0.02)/None/'
 
+# the encoding: the field added to NEW's copies (and BASE's, unless it refuses the field)
+new_cases=$work/cases
+base_cases=$work/cases
+if [ -n "${VTU:-}" ]; then
+  mkdir -p "$work/cases-$VTU"
+  for f in "$work"/cases/*.ron; do
+    sed -E "0,/^    time:/s//    output: (vtu: $VTU),\n    time:/" "$f" >"$work/cases-$VTU/$(basename "$f")"
+  done
+  new_cases=$work/cases-$VTU
+  probe=$(ls "$new_cases"/*.ron | head -n 1)
+  if "$base" check "$probe" >/dev/null 2>&1; then base_cases=$new_cases; fi
+fi
+
 status=0
 for r in "${runs[@]}"; do
   set -- $r
   name=$1 end=$(awk "BEGIN { print 2 * $2 }")
   for side in base new; do
-    bin=$base
-    [ "$side" = new ] && bin=$new
+    bin=$base cases=$base_cases
+    [ "$side" = new ] && bin=$new cases=$new_cases
     rm -rf "$work/$side/$name"
-    "$bin" run "$work/cases/$name.ron" --out "$work/$side/$name" --end "$end" --threads 1 >"$work/$side-$name.log" 2>&1 || {
+    "$bin" run "$cases/$name.ron" --out "$work/$side/$name" --end "$end" --threads 1 >"$work/$side-$name.log" 2>&1 || {
       echo "$name: $side run failed (see $work/$side-$name.log)"
       status=1
       continue 2

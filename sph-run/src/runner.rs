@@ -343,7 +343,7 @@ fn open_outputs<'a>(
     let t = setup.case().time;
     Ok(match from {
         None => {
-            let mut out = OutputWriter::create(out_dir, &setup.case().name)?;
+            let mut out = OutputWriter::create(out_dir, &setup.case().name, setup.case().output.vtu)?;
             out.write(&sim.snapshot(), &sim.diagnostics())?;
             let probes = ProbeOutput::start(setup, out_dir, sim)?;
             let schedule = Schedule {
@@ -354,8 +354,13 @@ fn open_outputs<'a>(
         }
         Some(state) => {
             let probes = ProbeOutput::reopen(setup, out_dir, state.probes.as_ref())?;
-            let (out, removed) =
-                OutputWriter::reopen(out_dir, &setup.case().name, state.series, state.globals_bytes)?;
+            let (out, removed) = OutputWriter::reopen(
+                out_dir,
+                &setup.case().name,
+                setup.case().output.vtu,
+                state.series,
+                state.globals_bytes,
+            )?;
             let schedule = Schedule {
                 outputs: Every::resumed(t.output_interval, state.next_output),
                 last_output_time: state.last_output_time,

@@ -1,11 +1,13 @@
-//! Output files: VTU per output time, the PVD series, the CSV of global quantities, the CSV of
+//! Output files: VTU per output time (binary or ASCII, and read back by [`read_vtu`]), the PVD series, the CSV of global quantities, the CSV of
 //! the probes, and the wall normals that `sph check --normals` writes.
 
 mod append;
+mod ascii_array;
 mod normals_vtu;
 mod probes;
 mod pvd;
 mod vtu;
+mod vtu_read;
 
 pub use append::check_length;
 pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_normals_vtu};
@@ -13,7 +15,9 @@ pub use probes::ProbeWriter;
 pub use pvd::render_pvd;
 pub use sph_atomic_write::write_atomic;
 pub use vtu::render_vtu;
+pub use vtu_read::{read_vtu, VtuArray, VtuFile};
 
+use sph_solver::case::VtuEncoding;
 use sph_solver::{Diagnostics, Snapshot};
 use std::path::{Path, PathBuf};
 
@@ -100,13 +104,15 @@ pub struct OutputWriter {
     series: Vec<(f64, String)>,
     csv: csv::Writer<std::fs::File>,
     csv_path: PathBuf,
+    encoding: VtuEncoding,
 }
 
 impl OutputWriter {
-    /// Creates the folder and the CSV file with its header. Refuses a folder that already holds
+    /// Creates the folder and the CSV file with its header; the VTU files will be written in
+    /// `encoding`. Refuses a folder that already holds
     /// files of a run ([`crate::run_folder::is_run_file`]): a run never writes over a file it did
     /// not create (`sph run` removes an earlier run's files first only with `--overwrite`).
-    pub fn create(dir: &Path, name: &str) -> Result<Self, OutputError> {
+    pub fn create(dir: &Path, name: &str, encoding: VtuEncoding) -> Result<Self, OutputError> {
         let io = |path: &Path| {
             let path = path.display().to_string();
             move |source| OutputError::Io { path, source }
@@ -139,6 +145,7 @@ impl OutputWriter {
             series: Vec::new(),
             csv,
             csv_path,
+            encoding,
         })
     }
 
@@ -147,9 +154,11 @@ impl OutputWriter {
     /// length (rows written after the checkpoint are dropped, they will be written again), the
     /// PVD is rewritten to list `series`, and VTU files numbered after `series` (written after the
     /// checkpoint, before a crash) are removed; returns the writer and how many were removed.
+    /// The VTU files that follow are written in `encoding`.
     pub fn reopen(
         dir: &Path,
         name: &str,
+        encoding: VtuEncoding,
         series: Vec<(f64, String)>,
         csv_bytes: u64,
     ) -> Result<(Self, usize), OutputError> {
@@ -161,6 +170,7 @@ impl OutputWriter {
             series,
             csv: csv::Writer::from_writer(file),
             csv_path,
+            encoding,
         };
         let pvd = w.pvd_path();
         write_atomic(&pvd, render_pvd(&w.series).as_bytes()).map_err(|source| OutputError::Io {
@@ -224,7 +234,7 @@ impl OutputWriter {
             let path = path.display().to_string();
             move |source| OutputError::Io { path, source }
         };
-        write_atomic(&path, render_vtu(snapshot).as_bytes()).map_err(io(&path))?;
+        write_atomic(&path, &render_vtu(snapshot, self.encoding)).map_err(io(&path))?;
         self.series.push((snapshot.time, file));
         let pvd = self.pvd_path();
         write_atomic(&pvd, render_pvd(&self.series).as_bytes()).map_err(io(&pvd))?;

@@ -12,7 +12,7 @@
 //!   from `x_k` to `x_g` and a vertex cell at `x_g`, so the normals show as segments without a
 //!   Glyph filter.
 
-use super::vtu::{scalar_array, vector_array};
+use super::ascii_array::{scalar_array, vector_array};
 use super::{write_atomic, OutputError};
 use sph_solver::case::BuiltParticles;
 use std::fmt::Write;

@@ -1,86 +1,181 @@
-//! VTK unstructured-grid files (`.vtu`, XML, ASCII) of the particles, which ParaView opens.
+//! VTK unstructured-grid files (`.vtu`, XML) of the particles, which ParaView opens: binary
+//! (the default) or ASCII, as the case's `output: (vtu: ...)` says.
+//!
+//! - **Binary**: every array in one raw appended block after the XML
+//!   (`<AppendedData encoding="raw">`), each preceded by its length in bytes as a little-endian
+//!   `UInt64` (`header_type="UInt64"`); each `DataArray` names its block by `offset`, the byte
+//!   position of its length within the block. The values are the solver's own, bit for bit.
+//! - **ASCII**: every value as text in its `DataArray`, reals with 10 significant digits
+//!   (rounded: not the solver's values to the bit).
 
+use super::ascii_array::{scalar_array, vector_array};
+use sph_solver::case::VtuEncoding;
 use sph_solver::Snapshot;
 use std::fmt::Write;
+
+/// One point-data or geometry array of the file: its VTK type, components and values.
+enum Values<'a> {
+    /// `Float64`, `N` x 3 (positions and velocities, 2D padded with z = 0).
+    Vec3(&'a [[f64; 3]]),
+    /// `Float64`, one per point.
+    F64(&'a [f64]),
+    /// `UInt8`, one per point.
+    U8(&'a [u8]),
+    /// `UInt32`, one per point.
+    U32(&'a [u32]),
+    /// `Int64` `0..n` (connectivity) or `1..=n` (offsets): one vertex cell per particle.
+    Count { n: usize, from: i64 },
+    /// `UInt8` `1` (`VTK_VERTEX`) `n` times.
+    Vertex(usize),
+}
+
+impl Values<'_> {
+    fn vtk_type(&self) -> &'static str {
+        match self {
+            Values::Vec3(_) | Values::F64(_) => "Float64",
+            Values::U8(_) | Values::Vertex(_) => "UInt8",
+            Values::U32(_) => "UInt32",
+            Values::Count { .. } => "Int64",
+        }
+    }
+
+    fn components(&self) -> usize {
+        match self {
+            Values::Vec3(_) => 3,
+            _ => 1,
+        }
+    }
+
+    /// Bytes of the raw values.
+    fn byte_len(&self) -> usize {
+        match self {
+            Values::Vec3(v) => v.len() * 24,
+            Values::F64(v) => v.len() * 8,
+            Values::U8(v) => v.len(),
+            Values::U32(v) => v.len() * 4,
+            Values::Count { n, .. } => n * 8,
+            Values::Vertex(n) => *n,
+        }
+    }
+
+    /// Appends the raw little-endian values to `out`.
+    fn write_raw(&self, out: &mut Vec<u8>) {
+        match self {
+            Values::Vec3(v) => v
+                .iter()
+                .flatten()
+                .for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
+            Values::F64(v) => v.iter().for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
+            Values::U8(v) => out.extend_from_slice(v),
+            Values::U32(v) => v.iter().for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
+            Values::Count { n, from } => {
+                (0..*n as i64).for_each(|i| out.extend_from_slice(&(from + i).to_le_bytes()))
+            }
+            Values::Vertex(n) => out.resize(out.len() + n, 1),
+        }
+    }
+
+    /// Appends the array `name` as ASCII text (see [`super::ascii_array`]).
+    fn write_ascii(&self, out: &mut String, name: &str) {
+        let real = |x: &f64| format!("{x:.9e}");
+        match self {
+            Values::Vec3(v) => vector_array(out, name, v),
+            Values::F64(v) => scalar_array(out, name, "Float64", v.iter().map(real)),
+            Values::U8(v) => scalar_array(out, name, "UInt8", v.iter().map(|x| x.to_string())),
+            Values::U32(v) => scalar_array(out, name, "UInt32", v.iter().map(|x| x.to_string())),
+            Values::Count { n, from } => {
+                let values = (0..*n as i64).map(|i| (from + i).to_string());
+                scalar_array(out, name, "Int64", values)
+            }
+            Values::Vertex(n) => scalar_array(out, name, "UInt8", (0..*n).map(|_| "1".to_string())),
+        }
+    }
+}
+
+/// The arrays of a snapshot's file, by section: point data (`Velocity`, `Density`, `Pressure`,
+/// `Kind`, `Id` and, where every particle has one, `KernelSumDensity`), then `Points`, then the
+/// cells.
+fn arrays(s: &Snapshot) -> [Vec<(&'static str, Values<'_>)>; 3] {
+    let n = s.pos.len();
+    let mut point_data = vec![
+        ("Velocity", Values::Vec3(&s.vel)),
+        ("Density", Values::F64(&s.rho)),
+        ("Pressure", Values::F64(&s.press)),
+        ("Kind", Values::U8(&s.kind)),
+        ("Id", Values::U32(&s.id)),
+    ];
+    if s.kernel_sum.len() == n {
+        point_data.push(("KernelSumDensity", Values::F64(&s.kernel_sum)));
+    }
+    [
+        point_data,
+        vec![("Points", Values::Vec3(&s.pos))],
+        vec![
+            ("connectivity", Values::Count { n, from: 0 }),
+            ("offsets", Values::Count { n, from: 1 }),
+            ("types", Values::Vertex(n)),
+        ],
+    ]
+}
 
 /// Renders a snapshot as a VTK XML UnstructuredGrid with one vertex cell per particle and the
 /// point data `Velocity` (3 components), `Density`, `Pressure`, `Kind` (0 fluid, 1 wall), `Id`
 /// and, where the snapshot has them for every particle, `KernelSumDensity` (`sum_b m_b W_ab`,
-/// [`sph_solver::Core::kernel_sum_densities`]).
-pub fn render_vtu(s: &Snapshot) -> String {
+/// [`sph_solver::Core::kernel_sum_densities`]), in the given encoding (see the module).
+pub fn render_vtu(s: &Snapshot, encoding: VtuEncoding) -> Vec<u8> {
     let n = s.pos.len();
-    let mut out = String::with_capacity(n * 160 + 1024);
-    out.push_str("<?xml version=\"1.0\"?>\n");
-    out.push_str("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-    out.push_str("  <UnstructuredGrid>\n");
-    let _ = writeln!(out, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">");
-    out.push_str("      <PointData Scalars=\"Density\" Vectors=\"Velocity\">\n");
-    vector_array(&mut out, "Velocity", &s.vel);
-    scalar_array(
-        &mut out,
-        "Density",
-        "Float64",
-        s.rho.iter().map(|x| format!("{x:.9e}")),
-    );
-    scalar_array(
-        &mut out,
-        "Pressure",
-        "Float64",
-        s.press.iter().map(|x| format!("{x:.9e}")),
-    );
-    scalar_array(&mut out, "Kind", "UInt8", s.kind.iter().map(|x| x.to_string()));
-    scalar_array(&mut out, "Id", "UInt32", s.id.iter().map(|x| x.to_string()));
-    if s.kernel_sum.len() == n {
-        scalar_array(
-            &mut out,
-            "KernelSumDensity",
-            "Float64",
-            s.kernel_sum.iter().map(|x| format!("{x:.9e}")),
-        );
-    }
-    out.push_str("      </PointData>\n");
-    out.push_str("      <Points>\n");
-    vector_array(&mut out, "Points", &s.pos);
-    out.push_str("      </Points>\n");
-    out.push_str("      <Cells>\n");
-    scalar_array(&mut out, "connectivity", "Int64", (0..n).map(|i| i.to_string()));
-    scalar_array(&mut out, "offsets", "Int64", (1..=n).map(|i| i.to_string()));
-    scalar_array(&mut out, "types", "UInt8", (0..n).map(|_| "1".to_string()));
-    out.push_str("      </Cells>\n");
-    out.push_str("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
-    out
-}
-
-pub(super) fn vector_array(out: &mut String, name: &str, v: &[[f64; 3]]) {
-    let _ = writeln!(
-        out,
-        "        <DataArray type=\"Float64\" Name=\"{name}\" NumberOfComponents=\"3\" format=\"ascii\">"
-    );
-    for p in v {
-        let _ = writeln!(out, "          {:.9e} {:.9e} {:.9e}", p[0], p[1], p[2]);
-    }
-    out.push_str("        </DataArray>\n");
-}
-
-pub(super) fn scalar_array(out: &mut String, name: &str, ty: &str, values: impl Iterator<Item = String>) {
-    let _ = writeln!(
-        out,
-        "        <DataArray type=\"{ty}\" Name=\"{name}\" format=\"ascii\">"
-    );
-    let mut line = String::new();
-    for (i, v) in values.enumerate() {
-        if i % 8 == 0 {
-            if !line.is_empty() {
-                let _ = writeln!(out, "          {line}");
+    let sections = arrays(s);
+    let binary = encoding == VtuEncoding::Binary;
+    let raw_len: usize = sections.iter().flatten().map(|(_, v)| 8 + v.byte_len()).sum();
+    let mut xml = String::with_capacity(if binary { 2048 } else { n * 160 + 2048 });
+    xml.push_str("<?xml version=\"1.0\"?>\n");
+    // the `UInt64` length headers need the format's version 1.0; ASCII files keep 0.1
+    xml.push_str(if binary {
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+    } else {
+        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    });
+    xml.push_str("  <UnstructuredGrid>\n");
+    let _ = writeln!(xml, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">");
+    let mut offset = 0usize;
+    let tags = [
+        "PointData Scalars=\"Density\" Vectors=\"Velocity\"",
+        "Points",
+        "Cells",
+    ];
+    for (tag, arrays) in tags.iter().zip(&sections) {
+        let _ = writeln!(xml, "      <{tag}>");
+        for (name, values) in arrays {
+            if !binary {
+                values.write_ascii(&mut xml, name);
+                continue;
             }
-            line.clear();
-        } else {
-            line.push(' ');
+            let _ = write!(
+                xml,
+                "        <DataArray type=\"{}\" Name=\"{name}\"",
+                values.vtk_type()
+            );
+            if values.components() > 1 {
+                let _ = write!(xml, " NumberOfComponents=\"{}\"", values.components());
+            }
+            let _ = writeln!(xml, " format=\"appended\" offset=\"{offset}\"/>");
+            offset += 8 + values.byte_len();
         }
-        line.push_str(&v);
+        let closing = tag.split(' ').next().unwrap_or(tag);
+        let _ = writeln!(xml, "      </{closing}>");
     }
-    if !line.is_empty() {
-        let _ = writeln!(out, "          {line}");
+    xml.push_str("    </Piece>\n  </UnstructuredGrid>\n");
+    if !binary {
+        xml.push_str("</VTKFile>\n");
+        return xml.into_bytes();
     }
-    out.push_str("        </DataArray>\n");
+    xml.push_str("  <AppendedData encoding=\"raw\">\n   _");
+    let mut out = xml.into_bytes();
+    out.reserve(raw_len + 64);
+    for (_, values) in sections.iter().flatten() {
+        out.extend_from_slice(&(values.byte_len() as u64).to_le_bytes());
+        values.write_raw(&mut out);
+    }
+    out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
+    out
 }

@@ -75,6 +75,30 @@ pub struct Case {
     /// Bounds on the run's size and health (default: [`RunLimits::default`]).
     #[serde(default)]
     pub run_limits: RunLimits,
+    /// How the run writes its particle files (default: binary VTU; docs/case-format.md,
+    /// `output`).
+    #[serde(default)]
+    pub output: OutputSettings,
+}
+
+/// How a run writes its particle files.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSettings {
+    /// The VTU files' encoding (default [`VtuEncoding::Binary`]).
+    #[serde(default)]
+    pub vtu: VtuEncoding,
+}
+
+/// How the particles' VTU files hold their arrays (both open in ParaView).
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize, PartialEq, Eq)]
+pub enum VtuEncoding {
+    /// The raw little-endian values in one block appended after the XML: the solver's values to
+    /// the bit, in a little over half the ASCII file's size, written several times faster.
+    #[default]
+    Binary,
+    /// Every value as text (reals to 10 significant digits), readable in an editor.
+    Ascii,
 }
 
 /// Bounds a case sets on its own run, so that a mistyped value is refused instead of exhausting

@@ -1,6 +1,7 @@
 //! Output files: every VTU parses as VTK XML with consistent arrays, the PVD lists every output,
 //! the CSV has one row per output; a run that blows up keeps what it wrote valid.
 
+use sph_run::output::read_vtu;
 use sph_run::{run, RunError, RunOptions};
 use sph_tests::{bundled, setup};
 use std::path::Path;
@@ -11,43 +12,26 @@ fn temp_dir(tag: &str) -> std::path::PathBuf {
     d
 }
 
-/// Parses one VTU and checks its structure; returns the number of points.
+/// Parses one VTU (either encoding) and checks its structure; returns the number of points.
 fn check_vtu(path: &Path) -> usize {
-    let text = std::fs::read_to_string(path).unwrap();
-    let doc =
-        roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{}: not XML: {e}", path.display()));
-    let root = doc.root_element();
-    assert_eq!(root.tag_name().name(), "VTKFile");
-    assert_eq!(root.attribute("type"), Some("UnstructuredGrid"));
-    let piece = doc
-        .descendants()
-        .find(|n| n.has_tag_name("Piece"))
-        .expect("a Piece");
-    let n: usize = piece.attribute("NumberOfPoints").unwrap().parse().unwrap();
-    assert_eq!(
-        piece
-            .attribute("NumberOfCells")
-            .unwrap()
-            .parse::<usize>()
-            .unwrap(),
-        n
-    );
-    let mut names = Vec::new();
-    for arr in doc.descendants().filter(|n| n.has_tag_name("DataArray")) {
-        let comps: usize = arr
-            .attribute("NumberOfComponents")
-            .map(|c| c.parse().unwrap())
-            .unwrap_or(1);
-        let values: Vec<f64> = arr
-            .text()
-            .unwrap_or("")
-            .split_whitespace()
-            .map(|v| v.parse().unwrap_or_else(|_| panic!("bad number {v}")))
-            .collect();
-        let name = arr.attribute("Name").unwrap();
-        assert_eq!(values.len(), n * comps, "array {name} of {}", path.display());
-        assert!(values.iter().all(|v| v.is_finite()), "non-finite value in {name}");
-        names.push(name.to_string());
+    let bytes = std::fs::read(path).unwrap();
+    let vtu = read_vtu(&bytes).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let n = vtu.points;
+    assert_eq!(vtu.cells, n);
+    for a in &vtu.arrays {
+        // the reader checks the point arrays' lengths; the vertex cells have one entry a point
+        assert_eq!(
+            a.values.len(),
+            n * a.components,
+            "array {} of {}",
+            a.name,
+            path.display()
+        );
+        assert!(
+            a.values.iter().all(|v| v.is_finite()),
+            "non-finite value in {}",
+            a.name
+        );
     }
     for want in [
         "Velocity",
@@ -61,7 +45,7 @@ fn check_vtu(path: &Path) -> usize {
         "offsets",
         "types",
     ] {
-        assert!(names.iter().any(|n| n == want), "missing array {want}");
+        assert!(vtu.array(want).is_some(), "missing array {want}");
     }
     n
 }
@@ -92,10 +76,7 @@ fn check_series(dir: &Path, name: &str) -> Vec<String> {
     files
 }
 
-#[test]
-fn run_writes_valid_vtu_pvd_and_csv() {
-    let s = setup(
-        r#"(
+const TINY: &str = r#"(
         name: "tiny", dimension: 2, dp: 0.05,
         sound_speed: CoefSound(coef: 20.0),
         time: (end: 0.05, output_interval: 0.01),
@@ -103,8 +84,11 @@ fn run_writes_valid_vtu_pvd_and_csv() {
             fluid: [(min: [0.0, 0.0], max: [0.5, 0.5], hydrostatic: true)],
             tanks: [(min: [0.0, 0.0], max: [0.5, 0.7], layers: 3)],
         ),
-    )"#,
-    );
+    )"#;
+
+#[test]
+fn run_writes_valid_vtu_pvd_and_csv() {
+    let s = setup(TINY);
     let dir = temp_dir("output");
     let summary = run(
         &s,
@@ -125,6 +109,58 @@ fn run_writes_valid_vtu_pvd_and_csv() {
     assert_eq!(lines.len(), 1 + 6);
     assert!(lines[0].starts_with("time,step,dt,kinetic_energy,total_mass,max_speed,front_x"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The same run written in both encodings: the binary file holds the solver's values to the
+/// bit (they are the snapshot's `f64`s), the ASCII one the same values to 10 significant digits
+/// (a relative difference of at most 5e-10, half a unit in the tenth digit), and the integer
+/// arrays are equal.
+#[test]
+fn binary_and_ascii_vtu_hold_the_same_particles() {
+    let binary = setup(TINY);
+    let ascii = setup(&TINY.replace("time:", "output: (vtu: Ascii),\n        time:"));
+    assert_eq!(ascii.case().output.vtu, sph_solver::case::VtuEncoding::Ascii);
+    let mut read = Vec::new();
+    for (tag, s) in [("vtu-binary", &binary), ("vtu-ascii", &ascii)] {
+        let dir = temp_dir(tag);
+        let opts = RunOptions {
+            out_dir: dir.clone(),
+            ..Default::default()
+        };
+        run(s, &opts).unwrap();
+        let bytes = std::fs::read(dir.join("tiny_0005.vtu")).unwrap();
+        read.push((bytes.clone(), read_vtu(&bytes).unwrap()));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    let ((bin_bytes, bin), (text_bytes, text)) = (&read[0], &read[1]);
+    assert!(bin_bytes.windows(13).any(|w| w == b"<AppendedData"));
+    assert!(!text_bytes.windows(13).any(|w| w == b"<AppendedData"));
+    assert!(
+        bin_bytes.len() < text_bytes.len(),
+        "{} against {} bytes",
+        bin_bytes.len(),
+        text_bytes.len()
+    );
+    assert_eq!(bin.points, text.points);
+    assert_eq!(bin.arrays.len(), text.arrays.len());
+    for (b, t) in bin.arrays.iter().zip(&text.arrays) {
+        assert_eq!(
+            (&b.name, &b.section, &b.vtk_type),
+            (&t.name, &t.section, &t.vtk_type)
+        );
+        assert_eq!(b.values.len(), t.values.len(), "{}", b.name);
+        for (x, y) in b.values.iter().zip(&t.values) {
+            if b.vtk_type == "Float64" {
+                assert!((x - y).abs() <= 5e-10 * x.abs(), "{}: {x} against {y}", b.name);
+            } else {
+                assert_eq!(x, y, "{}", b.name);
+            }
+        }
+    }
+    // the fluid moved: the last output is not the initial lattice, so the comparison means
+    // something (the speeds are not all zero)
+    let speed = bin.array("Velocity").unwrap();
+    assert!(speed.values.iter().any(|v| *v != 0.0));
 }
 
 #[test]
