@@ -24,7 +24,16 @@ pub struct StepReport {
 impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Solver<V, K, D, B, Vi> {
     /// Advances the state by one variable time step: the integrator's stages on the
     /// [`Core`], with the force evaluations of this solver's terms between them.
+    ///
+    /// The step runs on a worker of the current rayon pool (`rayon::scope`): called from a
+    /// thread outside the pool (a test, a study's own loop), the step is handed over once
+    /// instead of once for each of its parallel loops (about twenty), which cost a wake-up and a
+    /// wait each; called on a worker (`sph run`'s loop), it runs where it is.
     pub fn step(&mut self) -> Result<StepReport, SolverError> {
+        rayon::scope(|_| self.step_on_worker())
+    }
+
+    fn step_on_worker(&mut self) -> Result<StepReport, SolverError> {
         let (core, terms) = (&mut self.core, &mut self.terms);
         let dt = match core.params.integrator {
             Integrator::Symplectic => {
