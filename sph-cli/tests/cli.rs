@@ -26,6 +26,8 @@ fn check_prints_the_figures_of_a_bundled_case() {
         "mass",
         "first step",
         "steps to end",
+        // 6518 particles at 94 bytes each in a binary VTU file
+        "output files    binary VTU, about 0.61 MB each",
     ] {
         assert!(text.contains(want), "missing `{want}` in\n{text}");
     }

@@ -1,7 +1,7 @@
 //! `sph check`: what a case will run, before any work.
 
 use crate::output::{write_normals_vtu, OutputError};
-use sph_solver::case::BoundaryKind;
+use sph_solver::case::{BoundaryKind, VtuEncoding};
 use sph_solver::{build_simulation, Setup, SolverError};
 use std::fmt::Write;
 use std::path::Path;
@@ -147,9 +147,28 @@ impl CheckReport {
             c.time.output_interval,
             output_count(c.time.end, c.time.output_interval)
         );
+        let n = (self.fluid + self.walls) as f64;
+        let (encoding, bytes) = match c.output.vtu {
+            VtuEncoding::Binary => ("binary", VTU_BINARY_BYTES * n),
+            VtuEncoding::Ascii => ("ASCII", VTU_ASCII_BYTES * n),
+        };
+        let _ = writeln!(
+            s,
+            "output files    {encoding} VTU, about {:.2} MB each",
+            bytes / 1e6
+        );
         s
     }
 }
+
+/// Bytes a particle in a binary VTU file: positions and velocities 24 each; density, pressure,
+/// kernel-sum density, connectivity and offset 8 each; id 4; kind and cell type 1 each
+/// ([`crate::output::render_vtu`]).
+const VTU_BINARY_BYTES: f64 = 94.0;
+
+/// Bytes a particle in an ASCII VTU file, about: measured on a million-particle 3D lattice
+/// (186.6 MB, docs/performance.md "Output"); the text's length varies with the values.
+const VTU_ASCII_BYTES: f64 = 187.0;
 
 /// `sph check --normals PATH`: writes the wall particles' mDBC normals and ghost nodes to `PATH`
 /// and the normals as segments beside it ([`write_normals_vtu`]), and returns the lines to print:
