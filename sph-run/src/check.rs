@@ -1,6 +1,6 @@
 //! `sph check`: what a case will run, before any work.
 
-use crate::output::{write_normals_vtu, OutputError};
+use crate::output::{write_normals_vtu, OutputError, BINARY_BYTES_PER_PARTICLE};
 use sph_solver::case::{BoundaryKind, VtuEncoding};
 use sph_solver::{build_simulation, Setup, SolverError};
 use std::fmt::Write;
@@ -149,7 +149,7 @@ impl CheckReport {
         );
         let n = (self.fluid + self.walls) as f64;
         let (encoding, bytes) = match c.output.vtu {
-            VtuEncoding::Binary => ("binary", VTU_BINARY_BYTES * n),
+            VtuEncoding::Binary => ("binary", BINARY_BYTES_PER_PARTICLE as f64 * n),
             VtuEncoding::Ascii => ("ASCII", VTU_ASCII_BYTES * n),
         };
         let _ = writeln!(
@@ -160,11 +160,6 @@ impl CheckReport {
         s
     }
 }
-
-/// Bytes a particle in a binary VTU file: positions and velocities 24 each; density, pressure,
-/// kernel-sum density, connectivity and offset 8 each; id 4; kind and cell type 1 each
-/// ([`crate::output::render_vtu`]).
-const VTU_BINARY_BYTES: f64 = 94.0;
 
 /// Bytes a particle in an ASCII VTU file, about: measured on a million-particle 3D lattice
 /// (186.6 MB, docs/performance.md "Output"); the text's length varies with the values.

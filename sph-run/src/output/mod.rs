@@ -14,7 +14,7 @@ pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_
 pub use probes::ProbeWriter;
 pub use pvd::render_pvd;
 pub use sph_atomic_write::write_atomic;
-pub use vtu::render_vtu;
+pub use vtu::{render_vtu, BINARY_BYTES_PER_PARTICLE};
 pub use vtu_read::{read_vtu, VtuArray, VtuFile};
 
 use sph_solver::case::VtuEncoding;

@@ -77,20 +77,25 @@ impl Values<'_> {
 
     /// Appends the array `name` as ASCII text (see [`super::ascii_array`]).
     fn write_ascii(&self, out: &mut String, name: &str) {
-        let real = |x: &f64| format!("{x:.9e}");
+        let ty = self.vtk_type();
+        let text = |x: &dyn std::fmt::Display| x.to_string();
         match self {
             Values::Vec3(v) => vector_array(out, name, v),
-            Values::F64(v) => scalar_array(out, name, "Float64", v.iter().map(real)),
-            Values::U8(v) => scalar_array(out, name, "UInt8", v.iter().map(|x| x.to_string())),
-            Values::U32(v) => scalar_array(out, name, "UInt32", v.iter().map(|x| x.to_string())),
+            Values::F64(v) => scalar_array(out, name, ty, v.iter().map(|x| format!("{x:.9e}"))),
+            Values::U8(v) => scalar_array(out, name, ty, v.iter().map(|x| text(x))),
+            Values::U32(v) => scalar_array(out, name, ty, v.iter().map(|x| text(x))),
             Values::Count { n, from } => {
-                let values = (0..*n as i64).map(|i| (from + i).to_string());
-                scalar_array(out, name, "Int64", values)
+                scalar_array(out, name, ty, (0..*n as i64).map(|i| text(&(from + i))))
             }
-            Values::Vertex(n) => scalar_array(out, name, "UInt8", (0..*n).map(|_| "1".to_string())),
+            Values::Vertex(n) => scalar_array(out, name, ty, (0..*n).map(|_| "1".to_string())),
         }
     }
 }
+
+/// Bytes a particle takes in a binary file: positions and velocities 24 each; density, pressure,
+/// kernel-sum density, connectivity and offset 8 each; id 4; kind and cell type 1 each (the file
+/// adds its XML and 8 bytes of length a array).
+pub const BINARY_BYTES_PER_PARTICLE: usize = 94;
 
 /// The arrays of a snapshot's file, by section: point data (`Velocity`, `Density`, `Pressure`,
 /// `Kind`, `Id` and, where every particle has one, `KernelSumDensity`), then `Points`, then the
@@ -178,4 +183,39 @@ pub fn render_vtu(s: &Snapshot, encoding: VtuEncoding) -> Vec<u8> {
     }
     out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn particles(n: usize) -> Snapshot {
+        Snapshot {
+            time: 0.0,
+            pos: vec![[0.5; 3]; n],
+            vel: vec![[1.0; 3]; n],
+            rho: vec![1000.0; n],
+            press: vec![0.0; n],
+            kind: vec![0; n],
+            id: (0..n as u32).collect(),
+            kernel_sum: vec![1000.0; n],
+        }
+    }
+
+    /// The appended block of a binary file holds [`BINARY_BYTES_PER_PARTICLE`] a particle plus
+    /// the ten arrays' 8-byte lengths.
+    #[test]
+    fn a_binary_particle_takes_the_stated_bytes() {
+        for n in [0, 1, 7, 1000] {
+            let bytes = render_vtu(&particles(n), VtuEncoding::Binary);
+            let data = bytes.windows(13).position(|w| w == b"<AppendedData").unwrap();
+            let start = data + bytes[data..].iter().position(|&b| b == b'_').unwrap() + 1;
+            let end = bytes.len() - b"\n  </AppendedData>\n</VTKFile>\n".len();
+            assert_eq!(
+                end - start,
+                10 * 8 + n * BINARY_BYTES_PER_PARTICLE,
+                "{n} particles"
+            );
+        }
+    }
 }
