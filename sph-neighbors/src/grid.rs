@@ -99,6 +99,10 @@ pub struct CellGrid<V: Vector> {
 
 const EXCLUDED: u32 = u32::MAX;
 
+/// The most cells a grid holds unless [`CellGrid::with_max_cells`] sets another limit: 2^28, a
+/// gigabyte of cell starts; a sort that would need more fails with [`GridError::TooManyCells`].
+pub const DEFAULT_MAX_CELLS: usize = 1 << 28;
+
 impl<V: Vector> CellGrid<V> {
     /// An empty grid with cells of side `cell_size` (the kernel support radius, `2h`).
     pub fn new(cell_size: V::Real) -> Self {
@@ -107,7 +111,7 @@ impl<V: Vector> CellGrid<V> {
             inv_cell: V::Real::ONE / cell_size,
             origin: V::ZERO,
             dims: [1; 3],
-            max_cells: 1 << 28,
+            max_cells: DEFAULT_MAX_CELLS,
             cell_start: vec![0, 0],
             cell_of: Vec::new(),
             order: Vec::new(),

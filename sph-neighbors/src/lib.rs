@@ -49,6 +49,6 @@ mod grid;
 mod periodic;
 mod permute;
 
-pub use grid::{CellGrid, GridError};
+pub use grid::{CellGrid, GridError, DEFAULT_MAX_CELLS};
 pub use permute::permute;
 pub use sph_kernels::{self, glam};

@@ -13,6 +13,16 @@ pub enum WaveError {
         /// Its value.
         value: f64,
     },
+    /// The parameters are each valid but give a wave whose constants are not finite numbers: a
+    /// period of `1e-300 s` (`omega^2 / g` overflows), or one so short for the depth that
+    /// `cosh 2kd` in Biesel's transfer function overflows (`kd` above about 355).
+    #[error("a period of {period} s in a depth of {depth} m gives a non-finite wave number or stroke: the wave cannot be made")]
+    NotFinite {
+        /// The period (s).
+        period: f64,
+        /// The depth (m).
+        depth: f64,
+    },
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, WaveError> {
@@ -111,6 +121,9 @@ impl Piston {
         } else {
             0.0
         };
+        if !(k.is_finite() && stroke.is_finite() && second.is_finite()) {
+            return Err(WaveError::NotFinite { period, depth });
+        }
         Ok(Self {
             axis: axis.map(|a| a / len),
             omega,
@@ -210,5 +223,12 @@ mod tests {
         assert!(Piston::first_order(0.1, -2.0, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, false).is_err());
         assert!(Piston::first_order(0.1, 2.0, 0.66, 9.81, [0.0; 3], 0.0, false).is_err());
         assert!(wave_number(1.0, 1.0, 0.0).is_err());
+        // each parameter valid, the wave not: omega^2 / g overflows (found by the case-mutation
+        // proptest as a paddle at non-finite positions); a short deep-water wave still works
+        // (T = 0.5 s in 0.66 m: kd = 10.6)
+        let tiny = Piston::first_order(0.15, 1e-300, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, false);
+        assert!(matches!(tiny, Err(WaveError::NotFinite { .. })), "{tiny:?}");
+        let short = Piston::first_order(0.01, 0.5, 0.66, 9.81, [1.0, 0.0, 0.0], 0.0, true).unwrap();
+        assert!(short.wavelength() > 0.0 && short.wavelength().is_finite());
     }
 }

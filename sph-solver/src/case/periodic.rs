@@ -68,6 +68,54 @@ pub(super) fn check_periodic(
             }
         }
     }
+    check_grid_cells(ck, periodic, parts, dim, h)
+}
+
+/// The neighbour grid the periodic axes make fits its cell limit
+/// ([`sph_neighbors::DEFAULT_MAX_CELLS`]): cells of side `2h`, each periodic axis its period
+/// long and the others the particles' extent, as `CellGrid::sort` counts them. A period too long
+/// for it (a mistyped `1e9`) is refused here, naming the longest period, instead of by the first
+/// sort.
+fn check_grid_cells(
+    ck: &Checker<'_>,
+    periodic: &[PeriodicSpec],
+    parts: &BuiltParticles,
+    dim: usize,
+    h: f64,
+) -> Result<(), CaseError> {
+    let Some((longest, p)) = periodic
+        .iter()
+        .enumerate()
+        .max_by(|a, b| (a.1.max - a.1.min).total_cmp(&(b.1.max - b.1.min)))
+    else {
+        return Ok(());
+    };
+    let cell = 2.0 * h;
+    let all = || parts.fluid_pos.iter().chain(&parts.wall_pos);
+    let cells: f64 = (0..dim)
+        .map(|d| match periodic.iter().find(|q| q.axis == d) {
+            Some(q) => ((q.max - q.min) / cell).floor(),
+            None => {
+                let lo = all().map(|x| x[d]).fold(f64::INFINITY, f64::min);
+                let hi = all().map(|x| x[d]).fold(f64::NEG_INFINITY, f64::max);
+                if hi >= lo {
+                    ((hi - lo) / cell).floor() + 1.0
+                } else {
+                    1.0
+                }
+            }
+        })
+        .product();
+    let limit = sph_neighbors::DEFAULT_MAX_CELLS;
+    if cells > limit as f64 {
+        return Err(ck.fail(
+            &format!("periodic[{longest}].max"),
+            format!(
+                "the period ({} m) makes a neighbour grid of {cells:.3e} cells of 2h = {cell} m, more than its limit of {limit}: shorten the period",
+                p.max - p.min
+            ),
+        ));
+    }
     Ok(())
 }
 

@@ -89,6 +89,15 @@ fn bad_periods_are_named() {
             "periodic[0]",
             "outside the period",
         ),
+        // a mistyped 1e9 m period: 1e9 / 2h = 3.5e9 cells along it, times 3 along the other
+        // period, against the grid's 2^28 (the case-mutation proptest found it reaching the
+        // first sort, whose error names no field)
+        (
+            "(axis: 1, min: 0.0, max: 1.0), (axis: 0, min: 0.0, max: 1e9)",
+            SQUARE,
+            "periodic[1].max",
+            "more than its limit of 268435456",
+        ),
     ];
     for (periodic, fluid, field, why) in cases {
         let (f, reason) = error_of(&case_with(periodic, fluid));
