@@ -57,6 +57,12 @@ variant v_mdbc_antuono 0.05 's/boundary: Dbc/boundary: Mdbc(velocity: FreeSlip)/
 variant v_verlet 0.05 's/integrator: Symplectic/integrator: Verlet/'
 variant v_c4_laminar 0.05 's/kernel: WendlandC2/kernel: WendlandC4/' 's/Artificial(alpha: 0.02)/Laminar(nu: 0.000001)/'
 variant v_cubic_inviscid 0.05 's/kernel: WendlandC2/kernel: CubicSpline/' 's/Artificial(alpha: 0.02)/None/'
+# the periodic Taylor-Green vortex with a scheme that keeps the pre-pass's neighbour list, whose
+# offsets the force loop computes again as minimum images
+sed -e "s/taylor_green2d/v_tg_antuono/" -e "s/scheme: Molteni/scheme: Antuono/" \
+  "$root/cases/taylor_green2d.ron" >"$work/cases/v_tg_antuono.ron"
+with_interval "$work/cases/v_tg_antuono.ron" 0.05
+runs+=("v_tg_antuono 0.05")
 
 # the encoding: the field added to NEW's copies (and BASE's, unless it refuses the field)
 new_cases=$work/cases

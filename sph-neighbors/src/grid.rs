@@ -412,6 +412,47 @@ impl<V: Vector> CellGrid<V> {
         state
     }
 
+    /// The rows of cells [`CellGrid::fold_neighbors`] scans around `x`, on a grid without
+    /// periodic axes: `state = f(state, start, end)` for each row, where `start..end` are the
+    /// sorted indices of the row's particles (the cells of a row are consecutive, so their
+    /// particles are one range), rows in the order `fold_neighbors` scans them. Its neighbours
+    /// are the particles of these ranges strictly within `cell_size` of `x`, in order.
+    ///
+    /// For a loop that takes the candidates of a row with the cut-off test as a lane mask
+    /// instead of a branch. Returns `None`, calling nothing, on a grid with a periodic axis,
+    /// whose window wraps around the period (use `fold_neighbors` there).
+    #[inline(always)]
+    pub fn fold_rows<S, F>(&self, x: V, init: S, mut f: F) -> Option<S>
+    where
+        S: Copy,
+        F: FnMut(S, usize, usize) -> S,
+    {
+        if self.any_periodic {
+            return None;
+        }
+        let mut state = init;
+        self.scan_rows(x, |start, end| state = f(state, start, end));
+        Some(state)
+    }
+
+    /// The displacement `x - x_j` exactly as the queries yield it for a neighbour at `x_j`
+    /// (`x_j` one of the sorted positions): on a periodic axis the minimum image of
+    /// `wrap(x) - x_j`. For a list of neighbours kept by index, whose offsets are computed again.
+    #[inline(always)]
+    pub fn displacement(&self, x: V, xj: V) -> V {
+        if self.any_periodic {
+            return self.displacement_periodic(x, xj);
+        }
+        x - xj
+    }
+
+    /// The squared cut-off of the queries, `cell_size^2`: a particle `j` is a neighbour of `x`
+    /// where `|x - x_j|^2 < cutoff_squared()`, computed as `(x - x_j).length_squared()`.
+    #[inline(always)]
+    pub fn cutoff_squared(&self) -> V::Real {
+        self.cell_size * self.cell_size
+    }
+
     /// [`CellGrid::fold_neighbors`] on a grid with periodic axes: the state lives in this
     /// never-inlined function, so its address does not escape the caller's loop.
     #[inline(never)]
@@ -432,7 +473,25 @@ impl<V: Vector> CellGrid<V> {
     where
         F: FnMut(usize, V, V::Real),
     {
-        let support2 = self.cell_size * self.cell_size;
+        let support2 = self.cutoff_squared();
+        self.scan_rows(x, |start, end| {
+            for (j, &xj) in positions[start..end].iter().enumerate() {
+                let r = x - xj;
+                let r2 = r.length_squared();
+                if r2 < support2 {
+                    f(start + j, r, r2);
+                }
+            }
+        });
+    }
+
+    /// `f(start, end)` for each row of cells within one cell size of `x` (non-periodic): the
+    /// sorted indices `start..end` of the row's particles, rows in order of their cells.
+    #[inline(always)]
+    fn scan_rows<F>(&self, x: V, mut f: F)
+    where
+        F: FnMut(usize, usize),
+    {
         let rel = (x - self.origin) * self.inv_cell;
         let mut lo = [0isize; 3];
         let mut hi = [0isize; 3];
@@ -459,13 +518,7 @@ impl<V: Vector> CellGrid<V> {
                 // the cells of a row are consecutive, so their particles are one range
                 let start = self.cell_start[row + lo[0] as usize] as usize;
                 let end = self.cell_start[row + hi[0] as usize + 1] as usize;
-                for (j, &xj) in positions[start..end].iter().enumerate() {
-                    let r = x - xj;
-                    let r2 = r.length_squared();
-                    if r2 < support2 {
-                        f(start + j, r, r2);
-                    }
-                }
+                f(start, end);
             }
         }
     }

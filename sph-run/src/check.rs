@@ -136,6 +136,16 @@ impl CheckReport {
             if setup.dim() == 2 { "/m" } else { "" }
         );
         let _ = writeln!(s, "solver          {}", self.combination);
+        let _ = writeln!(
+            s,
+            "SIMD            {} for the pair arithmetic (detected at run time{})",
+            sph_solver::Isa::current().name(),
+            if sph_solver::Isa::current() == sph_solver::Isa::widest() {
+                ""
+            } else {
+                "; SPH_ISA=baseline set"
+            }
+        );
         let _ = writeln!(s, "integrator      {:?}, CFL {}", c.integrator, c.time.cfl);
         let _ = writeln!(s, "first step      {:.4e} s (estimated)", self.dt_estimate);
         let _ = writeln!(

@@ -5,9 +5,10 @@
 //! - continuity `drho_a/dt = sum_b m_b v_ab . grad_a W_ab + D_a` (the DualSPHysics form);
 //! - momentum `dv_a/dt = -sum_b m_b ((p_a + p_b)/(rho_a rho_b) + Pi_ab) grad_a W_ab + g`;
 //!
-//! summed over fluid and wall neighbours `b` by one pair function ([`crate::pair`]). Each
-//! particle sums over its own neighbours and writes only its own entries, so the result does not
-//! depend on the number of threads.
+//! summed over fluid and wall neighbours `b` by one pair function ([`crate::pair`]), in blocks
+//! of pairs whose terms are computed in SIMD lanes and summed in order ([`crate::pair_block`]).
+//! Each particle sums over its own neighbours and writes only its own entries, so the result
+//! does not depend on the number of threads.
 //!
 //! Only [`Terms::evaluate`] and the force loop depend on every term; the stages that depend on
 //! fewer (the pre-pass on the kernel and the scheme, wall continuity on the kernel) are free
@@ -15,6 +16,7 @@
 
 use crate::neighbour_list::{initial_stride, NeighbourList};
 use crate::pair::{Centre, Neighbour, PairSums, PairTerms};
+use crate::pair_block::{Isa, NeighbourSource, PairBlock};
 use crate::particles::{FluidParticles, WallParticles};
 use crate::solver_core::{Core, EvalStats};
 use crate::terms::Terms;
@@ -170,12 +172,27 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
         let (pos, vel, rho, press) = (&f.pos[..n], &f.vel[..n], &f.rho[..n], &f.press[..n]);
         let zero = V::Real::ZERO;
         let init = || (zero, zero, usize::MAX);
+        let isa = self.isa;
+        let fluid = FluidSource {
+            vel,
+            rho,
+            press,
+            inputs: &inputs,
+        };
+        let walls = WallSource {
+            pos: wpos,
+            vel: wvel,
+            rho: wrho,
+            press: wpress,
+            weight: wweight,
+            ddt,
+        };
         let (max_acc2, max_visc, argmax) = f.acc[..n]
             .par_iter_mut()
             .zip(f.drho[..n].par_iter_mut())
             .enumerate()
             .with_min_len(MIN_CHUNK)
-            .map(|(a, (acc_a, drho_a))| {
+            .map_init(PairBlock::<V, D::Gradient>::new, |block, (a, (acc_a, drho_a))| {
                 let rho_a = rho[a];
                 let centre = Centre {
                     vel: vel[a],
@@ -188,46 +205,34 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 };
                 let xa = pos[a];
                 // the sums over the neighbours, threaded through the queries by value so that
-                // they stay in registers (`CellGrid::fold_neighbors`)
+                // they stay in registers (`CellGrid::fold_neighbors`); the pairs go through a
+                // block (`pair_block.rs`): gathered, computed in SIMD lanes, summed in order
                 let mut sums = PairSums::ZERO;
                 if B::PRESENT {
-                    sums = wgrid.fold_neighbors(xa, wpos, sums, |mut s, k, r_ab, r2| {
-                        s.has_wall = true;
-                        let b = Neighbour {
-                            vel: wvel[k],
-                            rho: wrho[k],
-                            press: wpress[k],
-                            weight: wweight[k],
-                            grad: Default::default(),
-                        };
-                        let rho_ddt_k = || ddt.diffused_density(wrho[k], wpos[k].vertical());
-                        pt.add(s, &centre, &b, pt.geometry(r_ab, r2), wall_diffusion, rho_ddt_k)
-                    });
+                    let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+                        blk.flush(s, &pt, &centre, &walls, wall_diffusion, isa)
+                    };
+                    sums = offer_neighbours(block, sums, wgrid, xa, wpos, usize::MAX, isa, flush);
                 }
                 // the diffusion of fluid pairs is computed for every pair and dropped at the end
                 // where the near-wall policy switches the term off: cheaper than a branch per pair
-                let ddt_on = D::ACTIVE && !(sums.has_wall && near_wall == NearWall::SwitchOff);
-                let pair = |s: PairSums<V>, b: usize, r_ab: V, r2: V::Real| {
-                    if b == a {
-                        return s;
-                    }
-                    let nb = Neighbour {
-                        vel: vel[b],
-                        rho: rho[b],
-                        press: press[b],
-                        weight: V::Real::ONE,
-                        grad: inputs.grad(b),
-                    };
-                    let rho_ddt_b = || inputs.rho(b, rho[b]);
-                    pt.add(s, &centre, &nb, pt.geometry(r_ab, r2), true, rho_ddt_b)
-                };
-                // the pre-pass's list holds this query's pairs, offsets and order
+                let ddt_on = D::ACTIVE && !(sums.wall_pairs > 0 && near_wall == NearWall::SwitchOff);
+                // the pre-pass's list holds this query's pairs and order
                 let sums = if D::NEEDS_PREPASS {
-                    neighbours.neighbours(a).iter().fold(sums, |s, &(b, r_ab)| {
-                        pair(s, b as usize, r_ab, r_ab.length_squared())
-                    })
+                    let s = neighbours.neighbours(a).iter().fold(sums, |s, &b| {
+                        let r_ab = fgrid.displacement(xa, pos[b as usize]);
+                        if block.offer(b as usize, r_ab, r_ab.length_squared(), true) {
+                            block.flush(s, &pt, &centre, &fluid, true, isa)
+                        } else {
+                            s
+                        }
+                    });
+                    block.flush(s, &pt, &centre, &fluid, true, isa)
                 } else {
-                    fgrid.fold_neighbors(xa, pos, sums, pair)
+                    let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+                        blk.flush(s, &pt, &centre, &fluid, true, isa)
+                    };
+                    offer_neighbours(block, sums, fgrid, xa, pos, a, isa, flush)
                 };
                 let acc = sums.acc * m + gravity;
                 *acc_a = acc;
@@ -254,6 +259,109 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
             max_visc,
             argmax_acc: argmax,
         }
+    }
+}
+
+/// Offers the neighbours of `x` in `grid` (over the sorted `positions`), except `skip`, to
+/// `block`, flushing it through `flush` whenever it fills and at the end: the candidates of each row of cells
+/// with their cut-off test as a mask ([`PairBlock::offer_row`]), or on a periodic grid the
+/// neighbours its query finds.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn offer_neighbours<V: Vector, G: Copy + Default, F>(
+    block: &mut PairBlock<V, G>,
+    sums: PairSums<V>,
+    grid: &CellGrid<V>,
+    x: V,
+    positions: &[V],
+    skip: usize,
+    isa: Isa,
+    mut flush: F,
+) -> PairSums<V>
+where
+    F: FnMut(&mut PairBlock<V, G>, PairSums<V>) -> PairSums<V>,
+{
+    let cutoff2 = grid.cutoff_squared();
+    let mut flush_rows = |blk: &mut PairBlock<V, G>, s| {
+        blk.fill_offsets(x, positions);
+        flush(blk, s)
+    };
+    let rows = grid.fold_rows(x, sums, |s, start, end| {
+        block.offer_row(
+            s,
+            x,
+            &positions[start..end],
+            start,
+            cutoff2,
+            skip,
+            isa,
+            &mut flush_rows,
+        )
+    });
+    let rows = rows.map(|s| flush_rows(block, s));
+    match rows {
+        Some(sums) => sums,
+        None => {
+            let s = grid.fold_neighbors(x, positions, sums, |s, b, r_ab, r2| {
+                if block.offer(b, r_ab, r2, b != skip) {
+                    flush(block, s)
+                } else {
+                    s
+                }
+            });
+            flush(block, s)
+        }
+    }
+}
+
+/// The fluid as the force loop's blocks gather it.
+struct FluidSource<'a, V: Vector, D: DensityDiffusion<V>> {
+    vel: &'a [V],
+    rho: &'a [V::Real],
+    press: &'a [V::Real],
+    inputs: &'a DdtInputs<'a, V, D>,
+}
+
+impl<V: Vector, D: DensityDiffusion<V>> NeighbourSource<V, D::Gradient> for FluidSource<'_, V, D> {
+    const WALL: bool = false;
+    #[inline(always)]
+    fn neighbour(&self, b: usize) -> (Neighbour<V, D::Gradient>, V::Real) {
+        let rho_b = self.rho[b];
+        let nb = Neighbour {
+            vel: self.vel[b],
+            rho: rho_b,
+            press: self.press[b],
+            weight: V::Real::ONE,
+            grad: self.inputs.grad(b),
+        };
+        (nb, self.inputs.rho(b, rho_b))
+    }
+}
+
+/// The walls as the force loop's blocks gather them: a wall particle has its weight
+/// `m_b / m` and no diffusion gradient, and the term takes its density shifted as the scheme
+/// shifts the fluid's.
+struct WallSource<'a, V: Vector, D> {
+    pos: &'a [V],
+    vel: &'a [V],
+    rho: &'a [V::Real],
+    press: &'a [V::Real],
+    weight: &'a [V::Real],
+    ddt: D,
+}
+
+impl<V: Vector, D: DensityDiffusion<V>> NeighbourSource<V, D::Gradient> for WallSource<'_, V, D> {
+    const WALL: bool = true;
+    #[inline(always)]
+    fn neighbour(&self, k: usize) -> (Neighbour<V, D::Gradient>, V::Real) {
+        let nb = Neighbour {
+            vel: self.vel[k],
+            rho: self.rho[k],
+            press: self.press[k],
+            weight: self.weight[k],
+            grad: Default::default(),
+        };
+        (nb, self.ddt.diffused_density(self.rho[k], self.pos[k].vertical()))
     }
 }
 
@@ -339,7 +447,7 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
                         if b == a {
                             return (acc, k);
                         }
-                        slot.record(k, b, r_ab);
+                        slot.record(k, b);
                         let rho_b = fluid.rho[b];
                         let rho_ddt_b = inputs.rho(b, rho_b);
                         let geometry = pt.geometry(r_ab, r2);

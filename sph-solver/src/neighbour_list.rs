@@ -2,10 +2,11 @@
 //! read back by the force loop, so the schemes with a pre-pass (Antuono, Green) search the cell
 //! grid once per evaluation instead of twice.
 //!
-//! Each particle has a fixed-size slot of `stride` entries: the neighbour's index and the offset
-//! `x_a - x_b` the grid query gave (its minimum image on a periodic axis), in the query's
-//! order, so the force loop sees exactly the pairs, offsets and order of a second query, and its
-//! sums are bitwise the same. The particle itself is left out. The slots are written in
+//! Each particle has a fixed-size slot of `stride` entries: the neighbours' indices, 4 bytes
+//! each, in the query's order. The force loop computes each offset again with the query's own
+//! formula (`CellGrid::displacement`: `x_a - x_b`, the minimum image on a periodic axis), so it
+//! sees exactly the pairs, offsets and order of a second query, and its sums are bitwise the
+//! same. The particle itself is left out. The slots are written in
 //! parallel, each by its own particle's task (a gather), so the list does not depend on the
 //! number of threads.
 //!
@@ -15,6 +16,7 @@
 //! allocates, once per new maximum; the buffers are otherwise reused, so a step allocates
 //! nothing.
 
+use core::marker::PhantomData;
 use sph_kernels::Vector;
 
 /// The neighbour slots of the active fluid (see the module).
@@ -24,23 +26,24 @@ pub(crate) struct NeighbourList<V: Vector> {
     stride: usize,
     /// Neighbours recorded per particle (at most `stride`).
     count: Vec<u32>,
-    /// `entries[a * stride + k]`: the `k`-th neighbour `b` of `a` and `x_a - x_b`.
-    entries: Vec<(u32, V)>,
+    /// `entries[a * stride + k]`: the `k`-th neighbour `b` of `a`.
+    entries: Vec<u32>,
+    _vector: PhantomData<V>,
 }
 
 /// The slots of one particle, written by its pre-pass task.
-pub(crate) struct Slot<'a, V: Vector> {
+pub(crate) struct Slot<'a> {
     count: &'a mut u32,
-    entries: &'a mut [(u32, V)],
+    entries: &'a mut [u32],
 }
 
-impl<V: Vector> Slot<'_, V> {
+impl Slot<'_> {
     /// Records the `k`-th neighbour (`k` counts every neighbour seen, so that an overflow is
     /// known: entries past the stride are dropped and reported by [`Slot::finish`]).
     #[inline(always)]
-    pub fn record(&mut self, k: usize, b: usize, r_ab: V) {
+    pub fn record(&mut self, k: usize, b: usize) {
         if let Some(e) = self.entries.get_mut(k) {
-            *e = (b as u32, r_ab);
+            *e = b as u32;
         }
     }
 
@@ -62,7 +65,7 @@ impl<V: Vector> NeighbourList<V> {
         }
         let len = n * self.stride;
         self.count.resize(n, 0);
-        self.entries.resize(len, (0, V::ZERO));
+        self.entries.resize(len, 0);
     }
 
     /// Grows the stride for a particle that had `seen` neighbours, with a quarter more and four
@@ -88,7 +91,7 @@ impl<V: Vector> NeighbourList<V> {
     }
 
     /// One slot per particle, for the first `n`, in order (for a parallel zip).
-    pub fn slots(&mut self, n: usize) -> impl rayon::iter::IndexedParallelIterator<Item = Slot<'_, V>> {
+    pub fn slots(&mut self, n: usize) -> impl rayon::iter::IndexedParallelIterator<Item = Slot<'_>> {
         use rayon::prelude::*;
         let s = self.stride;
         self.count[..n]
@@ -97,9 +100,9 @@ impl<V: Vector> NeighbourList<V> {
             .map(|(count, entries)| Slot { count, entries })
     }
 
-    /// The recorded neighbours `(b, x_a - x_b)` of particle `a`.
+    /// The recorded neighbours `b` of particle `a`.
     #[inline(always)]
-    pub fn neighbours(&self, a: usize) -> &[(u32, V)] {
+    pub fn neighbours(&self, a: usize) -> &[u32] {
         let start = a * self.stride;
         &self.entries[start..start + self.count[a] as usize]
     }
@@ -134,17 +137,15 @@ mod tests {
             .enumerate()
             .map(|(a, mut slot)| {
                 for k in 0..=a {
-                    slot.record(k, 10 * a + k, DVec2::splat(k as f64));
+                    slot.record(k, 10 * a + k);
                 }
                 slot.finish(a + 1)
             })
             .collect();
         assert_eq!(seen, vec![1, 2, 3]);
-        assert_eq!(list.neighbours(0), &[(0, DVec2::ZERO)]);
-        let ids = |a| list.neighbours(a).iter().map(|e| e.0).collect::<Vec<_>>();
-        assert_eq!(ids(1), [10, 11]);
-        assert_eq!(ids(2), [20, 21], "kept the first `stride`");
-        assert_eq!(list.neighbours(2)[1].1, DVec2::splat(1.0));
+        assert_eq!(list.neighbours(0), &[0]);
+        assert_eq!(list.neighbours(1), &[10, 11]);
+        assert_eq!(list.neighbours(2), &[20, 21], "kept the first `stride`");
         list.grow(3, 3);
         assert_eq!(list.stride(), 7, "3 seen, a quarter (0) and 4 more");
         // a later request keeps the grown stride

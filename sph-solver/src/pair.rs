@@ -11,6 +11,10 @@
 //!   coefficient and `m` at the end: `sph_ddt::DensityDiffusion`);
 //! - the time-step limit `max_b |v_ab . r_ab / (r^2 + eta^2)|`.
 //!
+//! A pair's terms are [`PairTerms::term`], a function of the pair alone, and join the sums in
+//! [`PairSums::take`]: the force loop computes the terms of a block of pairs in SIMD lanes and
+//! adds them one by one (`pair_block.rs`).
+//!
 //! The masses are factored out of the sums, so each particle multiplies by `m` once instead of
 //! three times a pair. A factor `w_b = 1` is exact in floating point, so a fluid pair computes
 //! bitwise what a loop written for fluid pairs alone would.
@@ -32,8 +36,10 @@ pub(crate) struct PairSums<V: Vector> {
     pub diff: V::Real,
     /// `max_b |v_ab . r_ab / (r^2 + eta^2)|`, for the time step.
     pub vmax: V::Real,
-    /// Whether any wall particle is within the support.
-    pub has_wall: bool,
+    /// The wall pairs summed (a count, not a flag: a `bool` here leaves seven bytes of
+    /// padding, which the copies of the sums between row scans move as overlapping loads that
+    /// wait for the previous store).
+    pub wall_pairs: usize,
 }
 
 impl<V: Vector> PairSums<V> {
@@ -43,7 +49,7 @@ impl<V: Vector> PairSums<V> {
         cont: <V::Real as Real>::ZERO,
         diff: <V::Real as Real>::ZERO,
         vmax: <V::Real as Real>::ZERO,
-        has_wall: false,
+        wall_pairs: 0,
     };
 }
 
@@ -154,29 +160,32 @@ where
     D: DensityDiffusion<V>,
     Vi: Viscosity<V>,
 {
-    /// Adds the pair `(a, b)` to `a`'s sums (see the module). `diffuse` says whether the
-    /// diffusion term takes the pair; `rho_ddt_b` gives `b`'s density as the term diffuses it,
-    /// evaluated only then.
+    /// The pair `(a, b)`'s terms, before they join the sums ([`PairSums::take`]): a function
+    /// of the pair alone, so a block of pairs is one loop without a dependence between its
+    /// iterations, which the compiler vectorises (`pair_block.rs`).
     #[inline(always)]
-    pub fn add(
+    pub fn term(
         &self,
-        mut s: PairSums<V>,
         a: &Centre<V, D::Gradient>,
         b: &Neighbour<V, D::Gradient>,
         g: PairGeometry<V>,
         diffuse: bool,
         rho_ddt_b: impl FnOnce() -> V::Real,
-    ) -> PairSums<V> {
+    ) -> PairTerm<V> {
         let inv_rho_b = V::Real::ONE / b.rho;
         let grad = g.r_ab * g.f_ab;
         let v_ab = a.vel - b.vel;
         let vr = v_ab.dot(g.r_ab);
         let vr_over = vr * g.inv_r2_eta2;
-        s.vmax = larger(s.vmax, vr_over.abs());
-        s.cont += b.weight * vr * g.f_ab;
-        s.acc -= grad * (b.weight * (a.press + b.press) * a.inv_rho * inv_rho_b);
+        let mut t = PairTerm {
+            press: grad * (b.weight * (a.press + b.press) * a.inv_rho * inv_rho_b),
+            visc: V::ZERO,
+            cont: b.weight * vr * g.f_ab,
+            diff: V::Real::ZERO,
+            vr: vr_over.abs(),
+        };
         if Vi::ACTIVE {
-            s.acc += self.visc.acceleration(&ViscPair {
+            t.visc = self.visc.acceleration(&ViscPair {
                 r_ab: g.r_ab,
                 v_ab,
                 grad,
@@ -191,8 +200,42 @@ where
         }
         if D::ACTIVE && diffuse {
             let pair = self.ddt_pair(&g, a.rho_ddt, a.c, rho_ddt_b(), b.rho);
-            s.diff += self.ddt.pair_unscaled(&pair, &a.grad, &b.grad) * (b.weight * inv_rho_b);
+            t.diff = self.ddt.pair_unscaled(&pair, &a.grad, &b.grad) * (b.weight * inv_rho_b);
         }
-        s
+        t
+    }
+}
+
+/// One pair's terms ([`PairTerms::term`]), each as it joins its sum in [`PairSums::take`].
+#[derive(Clone, Copy)]
+pub(crate) struct PairTerm<V: Vector> {
+    /// The pressure term, `w_b (p_a + p_b) / (rho_a rho_b) grad_a W_ab` (subtracted).
+    pub press: V,
+    /// The viscous acceleration over `m` (added; zero for an inviscid case).
+    pub visc: V,
+    /// `w_b v_ab . r_ab F_ab`.
+    pub cont: V::Real,
+    /// The diffusion term without its coefficient and `m`.
+    pub diff: V::Real,
+    /// `|v_ab . r_ab / (r^2 + eta^2)|`.
+    pub vr: V::Real,
+}
+
+impl<V: Vector> PairSums<V> {
+    /// The sums with one pair's terms added: the maximum, the continuity sum, the pressure
+    /// term subtracted from the acceleration, the viscous term added, and the diffusion sum.
+    /// `diffuse` is the flag the terms were computed with.
+    #[inline(always)]
+    pub fn take<D: DensityDiffusion<V>, Vi: Viscosity<V>>(mut self, t: &PairTerm<V>, diffuse: bool) -> Self {
+        self.vmax = larger(self.vmax, t.vr);
+        self.cont += t.cont;
+        self.acc -= t.press;
+        if Vi::ACTIVE {
+            self.acc += t.visc;
+        }
+        if D::ACTIVE && diffuse {
+            self.diff += t.diff;
+        }
+        self
     }
 }

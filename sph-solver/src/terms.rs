@@ -2,6 +2,7 @@
 //! buffers their force evaluation keeps between calls.
 
 use crate::neighbour_list::NeighbourList;
+use crate::pair_block::Isa;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
@@ -22,6 +23,8 @@ pub(crate) struct Terms<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallMod
     pub ddt_rho: Vec<V::Real>,
     /// The fluid neighbours the pre-pass records for the force loop (schemes with a pre-pass).
     pub neighbours: NeighbourList<V>,
+    /// The instruction set of the force loop's pair arithmetic ([`Isa::current`]).
+    pub isa: Isa,
 }
 
 impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms<V, K, D, B, Vi> {
@@ -43,6 +46,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 Vec::new()
             },
             neighbours: NeighbourList::default(),
+            isa: Isa::current(),
         }
     }
 }

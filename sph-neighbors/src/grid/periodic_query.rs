@@ -92,6 +92,23 @@ impl<V: Vector> CellGrid<V> {
     }
 }
 
+impl<V: Vector> CellGrid<V> {
+    /// [`CellGrid::displacement`] on a grid with periodic axes: the query's minimum image of
+    /// `wrap(x) - x_j`, with its per-axis `L` and `L / 2`. Never inlined, as the query.
+    #[inline(never)]
+    pub(super) fn displacement_periodic(&self, x: V, xj: V) -> V {
+        let mut len = [V::Real::ZERO; 3];
+        let mut half = [V::Real::from_f64(f64::INFINITY); 3];
+        for d in 0..V::DIM {
+            if let Some(p) = &self.periodic[d] {
+                len[d] = p.len;
+                half[d] = p.half;
+            }
+        }
+        min_image(self.wrap(x) - xj, len, half)
+    }
+}
+
 /// The minimum image of a displacement `r = x - x_j` between two points inside the periods
 /// (so `|r_d| < L_d`): per axis `r - L` above `L / 2`, `r + L` below `-L / 2`, else `r`
 /// (`half = inf` on a non-periodic axis). Within the support there is at most one image when

@@ -1,5 +1,7 @@
 //! The check, shared by the grid's property suites, that `CellGrid::fold_neighbors` visits the
-//! same neighbours in the same order as `CellGrid::for_each_neighbor`.
+//! same neighbours in the same order as `CellGrid::for_each_neighbor`, that the rows of
+//! `CellGrid::fold_rows` hold them in that order, and that `CellGrid::displacement` gives
+//! their offsets bit for bit.
 
 use proptest::prelude::*;
 use sph_kernels::Vector;
@@ -25,5 +27,33 @@ pub fn fold_agrees_with<V: Vector<Real = f64>>(
         "fold_neighbors differs at x = {:?}",
         x
     );
+    for &(j, r, _) in hits {
+        let d = grid.displacement(x, sorted[j]);
+        prop_assert!(
+            (0..V::DIM).all(|k| d.get(k).to_bits() == r.get(k).to_bits()),
+            "displacement {:?} != the query's {:?} for j = {}",
+            d,
+            r,
+            j
+        );
+    }
+    // the rows' candidates within the cut-off, in order, are the neighbours
+    let cutoff2 = grid.cutoff_squared();
+    let mut found = Vec::new();
+    let rows = grid.fold_rows(x, (), |(), start, end| {
+        for (k, &xj) in sorted[start..end].iter().enumerate() {
+            let r2 = (x - xj).length_squared();
+            if r2 < cutoff2 {
+                found.push((start + k, r2.to_bits()));
+            }
+        }
+    });
+    match rows.map(|()| found) {
+        Some(rows) => {
+            let expected: Vec<(usize, u64)> = hits.iter().map(|&(j, _, r2)| (j, r2.to_bits())).collect();
+            prop_assert_eq!(rows, expected, "fold_rows differs at x = {:?}", x);
+        }
+        None => prop_assert!(grid.any_periodic(), "fold_rows refused a grid without periods"),
+    }
     Ok(())
 }

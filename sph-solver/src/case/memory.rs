@@ -34,20 +34,15 @@ pub fn state_bytes(dim: usize) -> f64 {
 pub const STATE_OVERHEAD: f64 = 210.0;
 
 /// Bytes per particle of the neighbour list Antuono and Green keep
-/// (`sph-solver/src/neighbour_list.rs`): `stride` entries of a `u32` index and an offset vector
-/// (24 B in 2D, 32 B in 3D, with alignment), the stride
+/// (`sph-solver/src/neighbour_list.rs`): `stride` entries of a `u32` index, the stride
 /// `ceil(1.5 x the lattice sites within 2h) + 4` where the fluid is not compressed
-/// (docs/performance.md: 1.0 KB per particle in 2D at `h = sqrt(2) dp`, 8.5 KB in 3D at
+/// (docs/performance.md: 168 B per particle in 2D at `h = sqrt(2) dp`, 1.06 KB in 3D at
 /// `h = sqrt(3) dp`); zero for the schemes without it. A compressed region grows it later.
 pub fn neighbour_list_bytes(dim: usize, scheme: DdtScheme, support_over_dp: f64) -> f64 {
     if !matches!(scheme, DdtScheme::Antuono | DdtScheme::Green) {
         return 0.0;
     }
-    let entry = if dim == 2 {
-        std::mem::size_of::<(u32, glam::DVec2)>()
-    } else {
-        std::mem::size_of::<(u32, glam::DVec3)>()
-    };
+    let entry = std::mem::size_of::<u32>();
     crate::neighbour_list::initial_stride(dim, support_over_dp) as f64 * entry as f64
 }
 
@@ -114,28 +109,28 @@ mod tests {
         assert_eq!(state_bytes(2), 539.0);
     }
 
-    /// docs/performance.md's figures: 42 entries of 24 B in 2D at h = sqrt(2) dp (1.0 KB), and
-    /// about 266 entries of 32 B in 3D at h = sqrt(3) dp (8.5 KB); none for Fourtakas.
+    /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B), and
+    /// 266 entries of 4 B in 3D at h = sqrt(3) dp (1.06 KB); none for Fourtakas.
     #[test]
     fn neighbour_list_matches_the_measured_figures() {
         let two = neighbour_list_bytes(2, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
-        assert_eq!(two, 42.0 * 24.0);
+        assert_eq!(two, 42.0 * 4.0);
         let three = neighbour_list_bytes(3, DdtScheme::Green, 2.0 * 3f64.sqrt());
-        assert!((three - 8.5e3).abs() < 0.01 * 8.5e3, "{three}");
+        assert_eq!(three, 266.0 * 4.0);
         assert_eq!(
             neighbour_list_bytes(3, DdtScheme::Fourtakas, 2.0 * 3f64.sqrt()),
             0.0
         );
     }
 
-    /// A million 3D Antuono particles need about 9.1 GB (627 B + 8.5 KB each): refused with 8 GB
-    /// available, accepted with 16 GB, unchecked when the memory is unknown.
+    /// Five million 3D Antuono particles need about 8.5 GB (627 B + 1064 B each): refused with
+    /// 8 GB available, accepted with 16 GB, unchecked when the memory is unknown.
     #[test]
     fn shortfall_compares_with_the_available_memory() {
-        let bytes = estimated_bytes(1e6, 3, DdtScheme::Antuono, 2.0 * 3f64.sqrt());
-        assert!((bytes - 9.1e9).abs() < 0.05e9, "{bytes}");
-        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("9.1 GB do not fit in 8");
-        assert!(why.contains("9.1") && why.contains("8.000 GB"), "{why}");
+        let bytes = estimated_bytes(5e6, 3, DdtScheme::Antuono, 2.0 * 3f64.sqrt());
+        assert_eq!(bytes, 5e6 * (627.0 + 1064.0));
+        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.5 GB do not fit in 8");
+        assert!(why.contains("8.45") && why.contains("8.000 GB"), "{why}");
         assert_eq!(memory_shortfall(bytes, Some(16_000_000_000)), None);
         assert_eq!(memory_shortfall(bytes, None), None);
     }

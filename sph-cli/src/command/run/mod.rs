@@ -95,12 +95,13 @@ pub fn run(args: RunArgs) -> ExitCode {
         stop_at: args.stop_at,
     };
     eprintln!(
-        "running {} ({} fluid, {} wall particles) to t = {} s into {}",
+        "running {} ({} fluid, {} wall particles) to t = {} s into {} ({})",
         setup.case().name,
         setup.particles().fluid_pos.len(),
         setup.particles().wall_pos.len(),
         setup.case().time.end,
-        out_dir.display()
+        out_dir.display(),
+        sph_solver::Isa::current().name()
     );
     let result = match checkpoint {
         Some(c) => sph_run::runner::resume(&setup, &opts, c),

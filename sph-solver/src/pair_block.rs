@@ -1,0 +1,349 @@
+//! Blocks of pairs: a particle's neighbour candidates gathered into structure-of-arrays buffers,
+//! their terms computed in one loop with no dependence between iterations, which the compiler
+//! turns into SIMD lanes (with the instruction set chosen at run time, [`Isa`]), then added to
+//! the sums one by one in the order they were gathered.
+//!
+//! A block takes every candidate of a row of cells with its cut-off test as a flag: the
+//! candidate is written at the block's end and the end moves on only where the flag is set, so
+//! the scan has no branch per candidate. At a flush the block gathers the neighbours' fields by
+//! index ([`NeighbourSource`]), computes the terms of all its pairs in lanes, and folds them
+//! into the sums.
+//!
+//! The arithmetic of a pair is [`PairTerms::term`], the function the pair-by-pair path uses,
+//! and the sums take the terms in the same order ([`PairSums::take`]), so a block computes
+//! bitwise what a pair-by-pair loop does: SIMD lanes round each IEEE operation exactly as the
+//! scalar unit does, and Rust never contracts `a * b + c` into a fused multiply-add on its own.
+
+use crate::pair::{Centre, Neighbour, PairSums, PairTerm, PairTerms};
+use crate::viscosity::Viscosity;
+use sph_ddt::DensityDiffusion;
+use sph_kernels::{Kernel, Real, Vector};
+use std::sync::OnceLock;
+
+/// Pairs per block: enough for the lanes to pay for the loops around them, few enough that the
+/// buffers stay in the L1 cache (2D: about 20 neighbours a particle, 3D about 100).
+pub(crate) const BLOCK: usize = 64;
+
+/// The instruction set the pair arithmetic runs with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    /// The target's baseline: SSE2 on x86-64 (two `f64` lanes), NEON on aarch64.
+    Baseline,
+    /// x86-64 with AVX2 and FMA (four `f64` lanes).
+    #[cfg(target_arch = "x86_64")]
+    Avx2,
+}
+
+impl Isa {
+    /// The instruction set the solver uses on this processor: the widest compiled in that it
+    /// has, unless the environment variable `SPH_ISA=baseline` asks for the baseline (to
+    /// measure what the wider one gains). Detected once per process.
+    pub fn current() -> Self {
+        static ISA: OnceLock<Isa> = OnceLock::new();
+        *ISA.get_or_init(|| {
+            if std::env::var("SPH_ISA").is_ok_and(|v| v.eq_ignore_ascii_case("baseline")) {
+                return Isa::Baseline;
+            }
+            Self::widest()
+        })
+    }
+
+    /// The widest instruction set compiled in that this processor has.
+    pub fn widest() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+                return Isa::Avx2;
+            }
+        }
+        Isa::Baseline
+    }
+
+    /// Its name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Baseline if cfg!(target_arch = "x86_64") => "SSE2",
+            Isa::Baseline if cfg!(target_arch = "aarch64") => "NEON",
+            Isa::Baseline => "baseline",
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2 => "AVX2+FMA",
+        }
+    }
+}
+
+/// `r2[j] = |x - row[j]|^2` for a row of at most [`BLOCK`] positions, in lanes.
+#[inline(always)]
+fn distances<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V], isa: Isa) {
+    match isa {
+        Isa::Baseline => distances_lanes(r2, x, row),
+        // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { distances_avx2(r2, x, row) },
+    }
+}
+
+/// [`distances_lanes`] compiled for AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn distances_avx2<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V]) {
+    distances_lanes(r2, x, row)
+}
+
+/// The loop of [`distances`].
+#[inline(always)]
+fn distances_lanes<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V]) {
+    for (d2, &xj) in r2.iter_mut().zip(row) {
+        *d2 = (x - xj).length_squared();
+    }
+}
+
+/// Stores the components of `v` at `i` of per-component arrays. Written out rather than as a
+/// loop over the components: a three-iteration loop left inside the pair loop is the one the
+/// compiler vectorises (or not), instead of the pair loop.
+#[inline(always)]
+fn put<V: Vector>(arrays: &mut [[V::Real; BLOCK]; 3], i: usize, v: V) {
+    arrays[0][i] = v.get(0);
+    if V::DIM > 1 {
+        arrays[1][i] = v.get(1);
+    }
+    if V::DIM > 2 {
+        arrays[2][i] = v.get(2);
+    }
+}
+
+/// Where a block's neighbours come from: the fluid or the walls.
+pub(crate) trait NeighbourSource<V: Vector, G> {
+    /// True for the walls: a block of them counts in [`PairSums::wall_pairs`].
+    const WALL: bool;
+    /// Neighbour `b`, and its density as the diffusion term takes it.
+    fn neighbour(&self, b: usize) -> (Neighbour<V, G>, V::Real);
+}
+
+/// One particle's gathered neighbours and their terms (see the module).
+pub(crate) struct PairBlock<V: Vector, G> {
+    len: usize,
+    idx: [u32; BLOCK],
+    /// The squared distances of the candidates of a row being offered.
+    candidate_r2: [V::Real; BLOCK],
+    /// `r_ab`, one array per component (the first `V::DIM` used).
+    r: [[V::Real; BLOCK]; 3],
+    r2: [V::Real; BLOCK],
+    vel: [[V::Real; BLOCK]; 3],
+    rho: [V::Real; BLOCK],
+    press: [V::Real; BLOCK],
+    weight: [V::Real; BLOCK],
+    rho_ddt: [V::Real; BLOCK],
+    grad: [G; BLOCK],
+    /// The terms ([`PairTerm`]), one array per scalar.
+    t_press: [[V::Real; BLOCK]; 3],
+    t_visc: [[V::Real; BLOCK]; 3],
+    t_cont: [V::Real; BLOCK],
+    t_diff: [V::Real; BLOCK],
+    t_vr: [V::Real; BLOCK],
+}
+
+impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
+    /// An empty block.
+    pub fn new() -> Self {
+        let z = [V::Real::ZERO; BLOCK];
+        Self {
+            len: 0,
+            idx: [0; BLOCK],
+            candidate_r2: z,
+            r: [z; 3],
+            r2: z,
+            vel: [z; 3],
+            rho: z,
+            press: z,
+            weight: z,
+            rho_ddt: z,
+            grad: [G::default(); BLOCK],
+            t_press: [z; 3],
+            t_visc: [z; 3],
+            t_cont: z,
+            t_diff: z,
+            t_vr: z,
+        }
+    }
+
+    /// Offers the candidate `b` at offset `r_ab`, `r2 = |r_ab|^2`: it joins the block where
+    /// `hit` (inside the support, and not the particle itself). Returns true when the block is
+    /// full and must be flushed before the next candidate.
+    #[inline(always)]
+    pub fn offer(&mut self, b: usize, r_ab: V, r2: V::Real, hit: bool) -> bool {
+        let i = self.len;
+        self.idx[i] = b as u32;
+        put(&mut self.r, i, r_ab);
+        self.r2[i] = r2;
+        self.len = i + hit as usize;
+        self.len == BLOCK
+    }
+
+    /// Offers every particle of one row of cells (`row`, the positions of the sorted particles
+    /// `start..start + row.len()`) as a candidate of the particle at `x`: each joins the block
+    /// where it lies strictly within the cut-off (`|x - x_b|^2 < cutoff2`) and is not `skip`.
+    /// The distances are computed in lanes, then the neighbours' indices written without a
+    /// branch; the offsets are computed again when the block is flushed
+    /// ([`PairBlock::fill_offsets`], with the same operations, so the same bits). A full block
+    /// is passed to `flush` with the sums, which returns them with its pairs added.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn offer_row<F>(
+        &mut self,
+        mut sums: PairSums<V>,
+        x: V,
+        row: &[V],
+        start: usize,
+        cutoff2: V::Real,
+        skip: usize,
+        isa: Isa,
+        mut flush: F,
+    ) -> PairSums<V>
+    where
+        F: FnMut(&mut Self, PairSums<V>) -> PairSums<V>,
+    {
+        for (c, chunk) in row.chunks(BLOCK).enumerate() {
+            distances(&mut self.candidate_r2, x, chunk, isa);
+            let first = start + c * BLOCK;
+            // the block's end in a register: through `self.len` each candidate would wait for
+            // the previous one's store
+            let mut len = self.len;
+            for j in 0..chunk.len() {
+                let b = first + j;
+                self.idx[len] = b as u32;
+                len += ((self.candidate_r2[j] < cutoff2) & (b != skip)) as usize;
+                if len == BLOCK {
+                    self.len = len;
+                    sums = flush(self, sums);
+                    len = 0;
+                }
+            }
+            self.len = len;
+        }
+        sums
+    }
+
+    /// The offsets `x - x_b` and their squares for the block's neighbours `b`, from the sorted
+    /// `positions` (the block was filled by [`PairBlock::offer_row`]).
+    #[inline(always)]
+    pub fn fill_offsets(&mut self, x: V, positions: &[V]) {
+        for i in 0..self.len {
+            let r_ab = x - positions[self.idx[i] as usize];
+            put(&mut self.r, i, r_ab);
+            self.r2[i] = r_ab.length_squared();
+        }
+    }
+
+    /// Adds the block's pairs, neighbours from `src`, to `sums` and empties the block.
+    /// `diffuse` says whether the diffusion term takes these pairs.
+    #[inline(always)]
+    pub fn flush<K, D, Vi, S>(
+        &mut self,
+        mut sums: PairSums<V>,
+        pt: &PairTerms<V, K, D, Vi>,
+        a: &Centre<V, G>,
+        src: &S,
+        diffuse: bool,
+        isa: Isa,
+    ) -> PairSums<V>
+    where
+        K: Kernel,
+        D: DensityDiffusion<V, Gradient = G>,
+        Vi: Viscosity<V>,
+        S: NeighbourSource<V, G>,
+    {
+        let len = self.len;
+        if len == 0 {
+            return sums;
+        }
+        for i in 0..len {
+            let (b, rho_ddt) = src.neighbour(self.idx[i] as usize);
+            put(&mut self.vel, i, b.vel);
+            self.rho[i] = b.rho;
+            self.press[i] = b.press;
+            self.weight[i] = b.weight;
+            self.rho_ddt[i] = rho_ddt;
+            self.grad[i] = b.grad;
+        }
+        match isa {
+            Isa::Baseline => self.compute(pt, a, diffuse),
+            // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA
+            // (`Isa::widest`).
+            #[cfg(target_arch = "x86_64")]
+            Isa::Avx2 => unsafe { self.compute_avx2(pt, a, diffuse) },
+        }
+        self.len = 0;
+        if S::WALL {
+            sums.wall_pairs += len;
+        }
+        for i in 0..len {
+            let t = PairTerm {
+                press: V::from_fn(|d| self.t_press[d][i]),
+                visc: V::from_fn(|d| self.t_visc[d][i]),
+                cont: self.t_cont[i],
+                diff: self.t_diff[i],
+                vr: self.t_vr[i],
+            };
+            sums = sums.take::<D, Vi>(&t, diffuse);
+        }
+        sums
+    }
+
+    /// [`PairBlock::compute`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn compute_avx2<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
+    where
+        K: Kernel,
+        D: DensityDiffusion<V, Gradient = G>,
+        Vi: Viscosity<V>,
+    {
+        self.compute(pt, a, diffuse)
+    }
+
+    /// The terms of every pair in the block.
+    #[inline(always)]
+    fn compute<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
+    where
+        K: Kernel,
+        D: DensityDiffusion<V, Gradient = G>,
+        Vi: Viscosity<V>,
+    {
+        if diffuse {
+            self.compute_with::<K, D, Vi, true>(pt, a)
+        } else {
+            self.compute_with::<K, D, Vi, false>(pt, a)
+        }
+    }
+
+    /// [`PairBlock::compute`] for one value of its flag, so the loop has no branch.
+    #[inline(always)]
+    fn compute_with<K, D, Vi, const DIFFUSE: bool>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
+    where
+        K: Kernel,
+        D: DensityDiffusion<V, Gradient = G>,
+        Vi: Viscosity<V>,
+    {
+        let len = self.len.min(BLOCK);
+        for i in 0..len {
+            let b = Neighbour {
+                vel: V::from_fn(|d| self.vel[d][i]),
+                rho: self.rho[i],
+                press: self.press[i],
+                weight: self.weight[i],
+                grad: self.grad[i],
+            };
+            let r_ab = V::from_fn(|d| self.r[d][i]);
+            let rho_ddt = self.rho_ddt[i];
+            let t = pt.term(a, &b, pt.geometry(r_ab, self.r2[i]), DIFFUSE, || rho_ddt);
+            put(&mut self.t_press, i, t.press);
+            put(&mut self.t_visc, i, t.visc);
+            self.t_cont[i] = t.cont;
+            self.t_diff[i] = t.diff;
+            self.t_vr[i] = t.vr;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,165 @@
+//! A block against the pair-by-pair loop it replaces: the same pairs, the same sums, bitwise.
+
+use super::*;
+use crate::eos::Tait;
+use crate::viscosity::{Artificial, Laminar};
+use glam::{DVec2, DVec3};
+use proptest::prelude::Rng;
+use proptest::test_runner::{RngAlgorithm, TestRng};
+use sph_ddt::{Antuono, Fourtakas, NearWall};
+use sph_kernels::{KernelFn, WendlandC2};
+
+/// A fixed pseudo-random sequence in `[0, 1)` (proptest's deterministic generator), so the
+/// test needs no seed.
+struct Random(TestRng);
+
+impl Random {
+    fn new() -> Self {
+        Random(TestRng::deterministic_rng(RngAlgorithm::ChaCha))
+    }
+
+    fn next(&mut self) -> f64 {
+        (self.0.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Neighbours with random fields, read through the block's source trait.
+struct Fields<V: Vector, G> {
+    vel: Vec<V>,
+    rho: Vec<f64>,
+    press: Vec<f64>,
+    weight: Vec<f64>,
+    rho_ddt: Vec<f64>,
+    grad: Vec<G>,
+}
+
+impl<V: Vector<Real = f64>, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
+    const WALL: bool = false;
+    fn neighbour(&self, b: usize) -> (Neighbour<V, G>, f64) {
+        let nb = Neighbour {
+            vel: self.vel[b],
+            rho: self.rho[b],
+            press: self.press[b],
+            weight: self.weight[b],
+            grad: self.grad[b],
+        };
+        (nb, self.rho_ddt[b])
+    }
+}
+
+/// Offers `n` random candidates around `x` to a block in rows of the given lengths (longer
+/// than a block, so it flushes inside a row), then the same candidates one by one to the
+/// pair-by-pair loop, and compares the sums, for every instruction set this processor has.
+fn block_matches_pair_loop<V, D, Vi>(
+    ddt: D,
+    visc: Vi,
+    rows: &[usize],
+    grad: impl Fn(&mut Random) -> D::Gradient,
+) where
+    V: Vector<Real = f64>,
+    D: DensityDiffusion<V>,
+    Vi: Viscosity<V>,
+{
+    let h = 0.03;
+    let kernel = KernelFn::<WendlandC2, V>::new(h);
+    let pt = PairTerms {
+        kernel,
+        eos: Tait::new(1000.0, 40.0),
+        eta2: 0.01 * h * h,
+        ddt,
+        visc,
+    };
+    let cutoff2 = kernel.support_squared();
+    let mut rng = Random::new();
+    let n: usize = rows.iter().sum();
+    let x = V::from_fn(|d| 0.1 * (d + 1) as f64);
+    // candidates in a cube of side 3 * 2h around x: about a sixth inside the support in 3D
+    let pos: Vec<V> = (0..n)
+        .map(|_| x + V::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
+        .collect();
+    let f = Fields::<V, D::Gradient> {
+        vel: (0..n).map(|_| V::from_fn(|_| rng.next() - 0.5)).collect(),
+        rho: (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect(),
+        press: (0..n).map(|_| 1e4 * rng.next()).collect(),
+        weight: (0..n).map(|_| 0.5 + rng.next()).collect(),
+        rho_ddt: (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect(),
+        grad: (0..n).map(|_| grad(&mut rng)).collect(),
+    };
+    let centre = Centre {
+        vel: V::from_fn(|_| 0.1),
+        rho: 1001.0,
+        inv_rho: 1.0 / 1001.0,
+        press: 5e3,
+        c: pt.eos.sound_speed(1001.0),
+        rho_ddt: 1000.5,
+        grad: grad(&mut rng),
+    };
+    let skip = 5;
+    let mut expected = PairSums::ZERO;
+    let mut pairs = 0;
+    for (b, &xb) in pos.iter().enumerate() {
+        let r_ab = x - xb;
+        let r2 = r_ab.length_squared();
+        if r2 < cutoff2 && b != skip {
+            let (nb, rho_ddt) = f.neighbour(b);
+            let t = pt.term(&centre, &nb, pt.geometry(r_ab, r2), true, || rho_ddt);
+            expected = expected.take::<D, Vi>(&t, true);
+            pairs += 1;
+        }
+    }
+    assert!(
+        pairs > 2 * BLOCK,
+        "{pairs} pairs: the block must fill and flush more than once"
+    );
+    let mut isas = vec![Isa::Baseline];
+    if Isa::widest() != Isa::Baseline {
+        isas.push(Isa::widest());
+    }
+    for isa in isas {
+        let mut block = PairBlock::<V, D::Gradient>::new();
+        let mut sums = PairSums::ZERO;
+        let mut start = 0;
+        let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+            blk.fill_offsets(x, &pos);
+            blk.flush(s, &pt, &centre, &f, true, isa)
+        };
+        let mut flush = flush;
+        for &len in rows {
+            let row = &pos[start..start + len];
+            sums = block.offer_row(sums, x, row, start, cutoff2, skip, isa, &mut flush);
+            start += len;
+        }
+        sums = flush(&mut block, sums);
+        let bits = |s: &PairSums<V>| {
+            let mut v: Vec<u64> = (0..V::DIM).map(|d| s.acc.get(d).to_bits()).collect();
+            v.extend([s.cont.to_bits(), s.diff.to_bits(), s.vmax.to_bits()]);
+            v
+        };
+        assert_eq!(bits(&sums), bits(&expected), "{isa:?}");
+        assert!(expected.diff != 0.0 && expected.cont != 0.0);
+    }
+}
+
+#[test]
+fn a_block_sums_bitwise_what_a_pair_loop_sums_3d_fourtakas() {
+    let ddt = Fourtakas::new(
+        0.1,
+        0.03,
+        40.0,
+        1000.0,
+        9.81,
+        1000.0 * 1600.0 / 7.0,
+        7.0,
+        NearWall::SwitchOff,
+    );
+    let visc = Artificial { alpha: 0.02, h: 0.03 };
+    block_matches_pair_loop::<DVec3, _, _>(ddt, visc, &[150, 10, 0, 700, 90], |_| ());
+}
+
+#[test]
+fn a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono_laminar() {
+    let ddt = Antuono::new(0.1, 0.03, 40.0, NearWall::SwitchOff);
+    let visc = Laminar { nu0: 1e-6 };
+    let grad = |r: &mut Random| DVec2::new(r.next() - 0.5, r.next() - 0.5);
+    block_matches_pair_loop::<DVec2, _, _>(ddt, visc, &[700, 1, 63, 64, 65], grad);
+}
