@@ -266,7 +266,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             self.grad[i] = b.grad;
         }
         match isa {
-            Isa::Baseline => self.compute(pt, a, diffuse),
+            Isa::Baseline => self.compute_baseline(pt, a, diffuse),
             // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA
             // (`Isa::widest`).
             #[cfg(target_arch = "x86_64")]
@@ -287,6 +287,19 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             sums = sums.take::<D, Vi>(&t, diffuse);
         }
         sums
+    }
+
+    /// [`PairBlock::compute`] for the baseline, out of line as the AVX2 build is: one copy of
+    /// the pair loop per combination of terms, not one per place the force loop flushes a block
+    /// (compile time).
+    #[inline(never)]
+    fn compute_baseline<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
+    where
+        K: Kernel,
+        D: DensityDiffusion<V, Gradient = G>,
+        Vi: Viscosity<V>,
+    {
+        self.compute(pt, a, diffuse)
     }
 
     /// [`PairBlock::compute`] compiled for AVX2 and FMA.
