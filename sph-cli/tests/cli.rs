@@ -31,6 +31,12 @@ fn check_prints_the_figures_of_a_bundled_case() {
     ] {
         assert!(text.contains(want), "missing `{want}` in\n{text}");
     }
+    // the instruction set the child detects, in the same environment as this process
+    let simd = format!(
+        "SIMD            {} for the pair arithmetic",
+        sph_solver::Isa::current().name()
+    );
+    assert!(text.contains(&simd), "missing `{simd}` in\n{text}");
 }
 
 #[test]

@@ -418,7 +418,7 @@ fn diffused_densities<V: Vector, D: DensityDiffusion<V>>(
 /// the list held.
 fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     gradient: &mut Vec<D::Gradient>,
-    list: &mut NeighbourList<V>,
+    list: &mut NeighbourList,
     core: &Core<V>,
     pt: &PairTerms<V, K, D, Inviscid>,
     inputs: &DdtInputs<'_, V, D>,

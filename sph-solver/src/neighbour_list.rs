@@ -16,19 +16,15 @@
 //! allocates, once per new maximum; the buffers are otherwise reused, so a step allocates
 //! nothing.
 
-use core::marker::PhantomData;
-use sph_kernels::Vector;
-
 /// The neighbour slots of the active fluid (see the module).
 #[derive(Debug, Default)]
-pub(crate) struct NeighbourList<V: Vector> {
+pub(crate) struct NeighbourList {
     /// Entries per particle.
     stride: usize,
     /// Neighbours recorded per particle (at most `stride`).
     count: Vec<u32>,
     /// `entries[a * stride + k]`: the `k`-th neighbour `b` of `a`.
     entries: Vec<u32>,
-    _vector: PhantomData<V>,
 }
 
 /// The slots of one particle, written by its pre-pass task.
@@ -56,7 +52,7 @@ impl Slot<'_> {
     }
 }
 
-impl<V: Vector> NeighbourList<V> {
+impl NeighbourList {
     /// Sizes the list for `n` particles: the stride is `first_stride` the first time, then
     /// the one already reached. Allocates only when that needs more room than the buffers have.
     pub fn prepare(&mut self, n: usize, first_stride: usize) {
@@ -128,7 +124,7 @@ mod tests {
 
     #[test]
     fn slots_record_in_order_and_report_an_overflow() {
-        let mut list = NeighbourList::<DVec2>::default();
+        let mut list = NeighbourList::default();
         list.prepare(3, 2);
         assert_eq!(list.stride(), 2);
         // particle a sees a + 1 neighbours: the third overflows a stride of 2

@@ -22,7 +22,7 @@ pub(crate) struct Terms<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallMod
     /// (`DensityDiffusion::diffused_density`), for the schemes that shift them only.
     pub ddt_rho: Vec<V::Real>,
     /// The fluid neighbours the pre-pass records for the force loop (schemes with a pre-pass).
-    pub neighbours: NeighbourList<V>,
+    pub neighbours: NeighbourList,
     /// The instruction set of the force loop's pair arithmetic ([`Isa::current`]).
     pub isa: Isa,
 }
