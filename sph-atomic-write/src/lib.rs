@@ -19,7 +19,8 @@
 //! ```
 #![warn(missing_docs)]
 
-use std::io::Write;
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -30,13 +31,25 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// temporary. Two processes writing the same path never share a temporary. On an error the
 /// temporary file is removed.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// [`write_atomic`] for a file written piece by piece: `write` fills the temporary file through a
+/// buffer (1 MiB), so a large file is never held whole in memory. An error from `write` is
+/// returned as it is, the temporary file removed and `path` left as it was.
+pub fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut BufWriter<File>) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let tmp = temporary_path(path);
     let written = (|| {
-        let mut f = std::fs::OpenOptions::new()
+        let f = std::fs::OpenOptions::new()
             .write(true)
             .create_new(true)
             .open(&tmp)?;
-        f.write_all(bytes)?;
+        let mut w = BufWriter::with_capacity(1 << 20, f);
+        write(&mut w)?;
+        let f = w.into_inner().map_err(|e| e.into_error())?;
         f.sync_all()?;
         drop(f);
         std::fs::rename(&tmp, path)
@@ -97,6 +110,24 @@ mod tests {
         assert!(write_atomic(&sub, b"x").is_err());
         assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "only f.bin and sub");
         assert!(sub.join("x").is_dir());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A writer that fails half way leaves the old file whole and no temporary.
+    #[test]
+    fn a_failed_piecewise_write_keeps_the_old_file() {
+        use std::io::Write;
+        let dir = std::env::temp_dir().join(format!("sph-atomic-with-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("frame.vtu");
+        super::write_atomic_with(&path, |w| w.write_all(b"whole")).unwrap();
+        let failed = super::write_atomic_with(&path, |w| {
+            w.write_all(&[7u8; 3 << 20])?;
+            Err(std::io::Error::other("the frame could not be read"))
+        });
+        assert_eq!(failed.unwrap_err().to_string(), "the frame could not be read");
+        assert_eq!(std::fs::read(&path).unwrap(), b"whole");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary left");
         let _ = std::fs::remove_dir_all(&dir);
     }
 

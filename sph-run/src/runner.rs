@@ -269,7 +269,7 @@ fn run_loop(
             return Err(e);
         }
         if schedule.outputs.due(report.time) {
-            out.write(&sim.snapshot(), &sim.diagnostics())?;
+            out.write(&*sim.frame(), &sim.diagnostics())?;
             schedule.last_output_time = report.time;
             schedule.outputs.pass(report.time);
         }
@@ -305,7 +305,7 @@ fn run_loop(
     }
     let final_output = sim.time() != schedule.last_output_time && !(interrupted && manifest.is_some());
     if final_output {
-        out.write(&sim.snapshot(), &sim.diagnostics())?;
+        out.write(&*sim.frame(), &sim.diagnostics())?;
         schedule.last_output_time = sim.time();
     }
     if !interrupted && every.is_some() {
@@ -344,7 +344,7 @@ fn open_outputs<'a>(
     Ok(match from {
         None => {
             let mut out = OutputWriter::create(out_dir, &setup.case().name, setup.case().output.vtu)?;
-            out.write(&sim.snapshot(), &sim.diagnostics())?;
+            out.write(&*sim.frame(), &sim.diagnostics())?;
             let probes = ProbeOutput::start(setup, out_dir, sim)?;
             let schedule = Schedule {
                 outputs: Every::after(t.output_interval, sim.time()),

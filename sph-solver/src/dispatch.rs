@@ -10,6 +10,7 @@ use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
 use crate::eos::GAMMA;
 use crate::error::SolverError;
+use crate::frame::{Frame, LiveFrame};
 use crate::integrate::StepReport;
 use crate::params::Params;
 use crate::particles::{FluidParticles, WallParticles};
@@ -31,6 +32,9 @@ pub trait Simulation: Send {
     fn diagnostics(&self) -> Diagnostics;
     /// A copy of the state for output.
     fn snapshot(&self) -> Snapshot;
+    /// The state for output, read from the solver's arrays in blocks (what [`Simulation::snapshot`]
+    /// copies, without the copy: only its kernel sums are computed ahead).
+    fn frame(&self) -> Box<dyn Frame + '_>;
     /// The first time step, estimated from a force evaluation of the current state (s).
     fn estimate_time_step(&mut self) -> f64;
     /// Active fluid particles.
@@ -66,6 +70,12 @@ where
     }
     fn snapshot(&self) -> Snapshot {
         self.core.snapshot(&self.terms.kernel)
+    }
+    fn frame(&self) -> Box<dyn Frame + '_> {
+        Box::new(LiveFrame {
+            core: &self.core,
+            kernel_sum: self.core.kernel_sum_densities(&self.terms.kernel),
+        })
     }
     fn estimate_time_step(&mut self) -> f64 {
         Solver::estimate_time_step(self)

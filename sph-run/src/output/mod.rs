@@ -13,12 +13,12 @@ pub use append::check_length;
 pub use normals_vtu::{ghosts_path, render_ghosts_vtu, render_normals_vtu, write_normals_vtu};
 pub use probes::ProbeWriter;
 pub use pvd::render_pvd;
-pub use sph_atomic_write::write_atomic;
-pub use vtu::{render_vtu, BINARY_BYTES_PER_PARTICLE};
+pub use sph_atomic_write::{write_atomic, write_atomic_with};
+pub use vtu::{render_vtu, write_vtu, BINARY_BYTES_PER_PARTICLE};
 pub use vtu_read::{read_vtu, VtuArray, VtuFile};
 
 use sph_solver::case::VtuEncoding;
-use sph_solver::{Diagnostics, Snapshot};
+use sph_solver::{Diagnostics, Frame};
 use std::path::{Path, PathBuf};
 
 /// Why output could not be written.
@@ -226,16 +226,17 @@ impl OutputWriter {
         &self.csv_path
     }
 
-    /// Writes one output: the VTU, then the updated PVD, then the CSV row.
-    pub fn write(&mut self, snapshot: &Snapshot, diag: &Diagnostics) -> Result<(), OutputError> {
+    /// Writes one output: the VTU (streamed from the frame), then the updated PVD, then the CSV
+    /// row.
+    pub fn write(&mut self, frame: &dyn Frame, diag: &Diagnostics) -> Result<(), OutputError> {
         let file = format!("{}_{:04}.vtu", self.name, self.series.len());
         let path = self.dir.join(&file);
         let io = |path: &Path| {
             let path = path.display().to_string();
             move |source| OutputError::Io { path, source }
         };
-        write_atomic(&path, &render_vtu(snapshot, self.encoding)).map_err(io(&path))?;
-        self.series.push((snapshot.time, file));
+        write_atomic_with(&path, |w| write_vtu(frame, self.encoding, w)).map_err(io(&path))?;
+        self.series.push((frame.time(), file));
         let pvd = self.pvd_path();
         write_atomic(&pvd, render_pvd(&self.series).as_bytes()).map_err(io(&pvd))?;
         let d = diag;
@@ -252,7 +253,7 @@ impl OutputWriter {
                 d.active.to_string(),
                 d.excluded_domain.to_string(),
                 d.excluded_density.to_string(),
-                snapshot
+                frame
                     .kernel_sum_ratio()
                     .map_or(String::new(), |r| format!("{r:.9e}")),
             ])

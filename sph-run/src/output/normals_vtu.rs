@@ -15,7 +15,7 @@
 use super::ascii_array::{scalar_array, vector_array};
 use super::{write_atomic, OutputError};
 use sph_solver::case::BuiltParticles;
-use std::fmt::Write;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// VTK cell type of a single point.
@@ -48,18 +48,20 @@ fn check_lengths(p: &BuiltParticles) -> Result<(), OutputError> {
     Ok(())
 }
 
-fn header(out: &mut String, points: usize, cells: usize) {
-    out.push_str("<?xml version=\"1.0\"?>\n");
-    out.push_str("<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-    out.push_str("  <UnstructuredGrid>\n");
+fn header(out: &mut Vec<u8>, points: usize, cells: usize) {
+    out.extend_from_slice("<?xml version=\"1.0\"?>\n".as_bytes());
+    out.extend_from_slice(
+        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n".as_bytes(),
+    );
+    out.extend_from_slice("  <UnstructuredGrid>\n".as_bytes());
     let _ = writeln!(
         out,
         "    <Piece NumberOfPoints=\"{points}\" NumberOfCells=\"{cells}\">"
     );
 }
 
-fn footer(out: &mut String) {
-    out.push_str("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+fn footer(out: &mut Vec<u8>) {
+    out.extend_from_slice("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n".as_bytes());
 }
 
 /// Renders one vertex cell per wall particle with its normal, unit normal, ghost node, distance to
@@ -86,41 +88,44 @@ pub fn render_normals_vtu(p: &BuiltParticles) -> Result<String, OutputError> {
         .zip(normal)
         .map(|(x, v)| ghost_of(x, v))
         .collect();
-    let mut out = String::with_capacity(n * 360 + 2048);
+    let mut out = Vec::<u8>::with_capacity(n * 360 + 2048);
     header(&mut out, n, n);
-    out.push_str("      <PointData Scalars=\"distance_to_surface\" Vectors=\"normal\">\n");
-    vector_array(&mut out, "normal", normal);
-    vector_array(&mut out, "unit_normal", &unit);
-    vector_array(&mut out, "ghost", &ghost);
-    scalar_array(
+    out.extend_from_slice(
+        "      <PointData Scalars=\"distance_to_surface\" Vectors=\"normal\">\n".as_bytes(),
+    );
+    let _ = vector_array(&mut out, "normal", normal.iter().copied());
+    let _ = vector_array(&mut out, "unit_normal", unit.iter().copied());
+    let _ = vector_array(&mut out, "ghost", ghost.iter().copied());
+    let _ = scalar_array(
         &mut out,
         "distance_to_surface",
         "Float64",
         normal.iter().map(|v| format!("{:.9e}", 0.5 * length(v))),
     );
-    scalar_array(
+    let _ = scalar_array(
         &mut out,
         "buried",
         "Int32",
         normal.iter().map(|v| u8::from(is_buried(v)).to_string()),
     );
-    scalar_array(
+    let _ = scalar_array(
         &mut out,
         "id",
         "UInt32",
         (0..n).map(|k| (first_id + k).to_string()),
     );
-    out.push_str("      </PointData>\n");
-    out.push_str("      <Points>\n");
-    vector_array(&mut out, "Points", &p.wall_pos);
-    out.push_str("      </Points>\n");
-    out.push_str("      <Cells>\n");
-    scalar_array(&mut out, "connectivity", "Int64", (0..n).map(|i| i.to_string()));
-    scalar_array(&mut out, "offsets", "Int64", (1..=n).map(|i| i.to_string()));
-    scalar_array(&mut out, "types", "UInt8", (0..n).map(|_| VTK_VERTEX.to_string()));
-    out.push_str("      </Cells>\n");
+    out.extend_from_slice("      </PointData>\n".as_bytes());
+    out.extend_from_slice("      <Points>\n".as_bytes());
+    let _ = vector_array(&mut out, "Points", p.wall_pos.iter().copied());
+    out.extend_from_slice("      </Points>\n".as_bytes());
+    out.extend_from_slice("      <Cells>\n".as_bytes());
+    let _ = scalar_array(&mut out, "connectivity", "Int64", (0..n).map(|i| i.to_string()));
+    let _ = scalar_array(&mut out, "offsets", "Int64", (1..=n).map(|i| i.to_string()));
+    let _ = scalar_array(&mut out, "types", "UInt8", (0..n).map(|_| VTK_VERTEX.to_string()));
+    out.extend_from_slice("      </Cells>\n".as_bytes());
     footer(&mut out);
-    Ok(out)
+    // every byte written is ASCII
+    Ok(String::from_utf8_lossy(&out).into_owned())
 }
 
 /// Renders the normals as segments: for each of the `m` wall particles with a ghost node, the
@@ -139,11 +144,11 @@ pub fn render_ghosts_vtu(p: &BuiltParticles) -> Result<String, OutputError> {
         points.push(p.wall_pos[k]);
         points.push(ghost_of(&p.wall_pos[k], &p.wall_normal[k]));
     }
-    let mut out = String::with_capacity(m * 200 + 2048);
+    let mut out = Vec::<u8>::with_capacity(m * 200 + 2048);
     header(&mut out, 2 * m, 2 * m);
-    out.push_str("      <PointData Scalars=\"kind\">\n");
-    scalar_array(&mut out, "kind", "UInt8", (0..2 * m).map(|i| (i % 2).to_string()));
-    scalar_array(
+    out.extend_from_slice("      <PointData Scalars=\"kind\">\n".as_bytes());
+    let _ = scalar_array(&mut out, "kind", "UInt8", (0..2 * m).map(|i| (i % 2).to_string()));
+    let _ = scalar_array(
         &mut out,
         "id",
         "UInt32",
@@ -152,22 +157,23 @@ pub fn render_ghosts_vtu(p: &BuiltParticles) -> Result<String, OutputError> {
             .flat_map(|&k| [first_id + k; 2])
             .map(|id| id.to_string()),
     );
-    out.push_str("      </PointData>\n");
-    out.push_str("      <Points>\n");
-    vector_array(&mut out, "Points", &points);
-    out.push_str("      </Points>\n");
-    out.push_str("      <Cells>\n");
+    out.extend_from_slice("      </PointData>\n".as_bytes());
+    out.extend_from_slice("      <Points>\n".as_bytes());
+    let _ = vector_array(&mut out, "Points", points.iter().copied());
+    out.extend_from_slice("      </Points>\n".as_bytes());
+    out.extend_from_slice("      <Cells>\n".as_bytes());
     let lines = (0..2 * m).map(|i| i.to_string());
     let vertices = (0..m).map(|i| (2 * i + 1).to_string());
-    scalar_array(&mut out, "connectivity", "Int64", lines.chain(vertices));
+    let _ = scalar_array(&mut out, "connectivity", "Int64", lines.chain(vertices));
     let line_ends = (1..=m).map(|i| (2 * i).to_string());
     let vertex_ends = (1..=m).map(|i| (2 * m + i).to_string());
-    scalar_array(&mut out, "offsets", "Int64", line_ends.chain(vertex_ends));
+    let _ = scalar_array(&mut out, "offsets", "Int64", line_ends.chain(vertex_ends));
     let types = (0..2 * m).map(|i| if i < m { VTK_LINE } else { VTK_VERTEX }.to_string());
-    scalar_array(&mut out, "types", "UInt8", types);
-    out.push_str("      </Cells>\n");
+    let _ = scalar_array(&mut out, "types", "UInt8", types);
+    out.extend_from_slice("      </Cells>\n".as_bytes());
     footer(&mut out);
-    Ok(out)
+    // every byte written is ASCII
+    Ok(String::from_utf8_lossy(&out).into_owned())
 }
 
 /// The segments file next to `path`: `FILE.vtu` gives `FILE-ghosts.vtu`; a name without the

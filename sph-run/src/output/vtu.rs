@@ -10,84 +10,140 @@
 
 use super::ascii_array::{scalar_array, vector_array};
 use sph_solver::case::VtuEncoding;
-use sph_solver::Snapshot;
-use std::fmt::Write;
+use sph_solver::{Frame, FrameScalar, FrameVector};
+use std::io::{self, Write};
 
-/// One point-data or geometry array of the file: its VTK type, components and values.
-enum Values<'a> {
+/// One point-data or geometry array of the file, read from the frame as it is written.
+#[derive(Clone, Copy)]
+enum Values {
     /// `Float64`, `N` x 3 (positions and velocities, 2D padded with z = 0).
-    Vec3(&'a [[f64; 3]]),
+    Vector(FrameVector),
     /// `Float64`, one per point.
-    F64(&'a [f64]),
-    /// `UInt8`, one per point.
-    U8(&'a [u8]),
-    /// `UInt32`, one per point.
-    U32(&'a [u32]),
+    Scalar(FrameScalar),
+    /// `UInt8` kinds, one per point.
+    Kind,
+    /// `UInt32` ids, one per point.
+    Id,
     /// `Int64` `0..n` (connectivity) or `1..=n` (offsets): one vertex cell per particle.
-    Count { n: usize, from: i64 },
-    /// `UInt8` `1` (`VTK_VERTEX`) `n` times.
-    Vertex(usize),
+    Count { from: i64 },
+    /// `UInt8` `1` (`VTK_VERTEX`) for every particle.
+    Vertex,
 }
 
-impl Values<'_> {
+/// Particles read from the frame at a time.
+const BLOCK: usize = 4096;
+
+/// The values of one array, read from the frame [`BLOCK`] particles at a time by `fill(start, out)`.
+struct Blocks<T, F> {
+    fill: F,
+    n: usize,
+    start: usize,
+    buf: Vec<T>,
+    next: usize,
+}
+
+impl<T: Copy + Default, F: FnMut(usize, &mut [T])> Blocks<T, F> {
+    fn new(n: usize, fill: F) -> Self {
+        Self {
+            fill,
+            n,
+            start: 0,
+            buf: Vec::new(),
+            next: 0,
+        }
+    }
+}
+
+impl<T: Copy + Default, F: FnMut(usize, &mut [T])> Iterator for Blocks<T, F> {
+    type Item = T;
+    fn next(&mut self) -> Option<T> {
+        if self.next == self.buf.len() {
+            if self.start >= self.n {
+                return None;
+            }
+            let m = BLOCK.min(self.n - self.start);
+            self.buf.resize(m, T::default());
+            (self.fill)(self.start, &mut self.buf);
+            self.start += m;
+            self.next = 0;
+        }
+        self.next += 1;
+        Some(self.buf[self.next - 1])
+    }
+}
+
+fn vectors(f: &dyn Frame, which: FrameVector) -> impl Iterator<Item = [f64; 3]> + '_ {
+    Blocks::new(f.len(), move |s, out: &mut [[f64; 3]]| {
+        f.fill_vector(which, s, out)
+    })
+}
+
+fn scalars(f: &dyn Frame, which: FrameScalar) -> impl Iterator<Item = f64> + '_ {
+    Blocks::new(f.len(), move |s, out: &mut [f64]| f.fill_scalar(which, s, out))
+}
+
+fn kinds(f: &dyn Frame) -> impl Iterator<Item = u8> + '_ {
+    Blocks::new(f.len(), move |s, out: &mut [u8]| f.fill_kind(s, out))
+}
+
+fn ids(f: &dyn Frame) -> impl Iterator<Item = u32> + '_ {
+    Blocks::new(f.len(), move |s, out: &mut [u32]| f.fill_id(s, out))
+}
+
+impl Values {
     fn vtk_type(&self) -> &'static str {
         match self {
-            Values::Vec3(_) | Values::F64(_) => "Float64",
-            Values::U8(_) | Values::Vertex(_) => "UInt8",
-            Values::U32(_) => "UInt32",
+            Values::Vector(_) | Values::Scalar(_) => "Float64",
+            Values::Kind | Values::Vertex => "UInt8",
+            Values::Id => "UInt32",
             Values::Count { .. } => "Int64",
         }
     }
 
     fn components(&self) -> usize {
         match self {
-            Values::Vec3(_) => 3,
+            Values::Vector(_) => 3,
             _ => 1,
         }
     }
 
-    /// Bytes of the raw values.
-    fn byte_len(&self) -> usize {
+    /// Bytes of the raw values of `n` particles.
+    fn byte_len(&self, n: usize) -> usize {
         match self {
-            Values::Vec3(v) => v.len() * 24,
-            Values::F64(v) => v.len() * 8,
-            Values::U8(v) => v.len(),
-            Values::U32(v) => v.len() * 4,
-            Values::Count { n, .. } => n * 8,
-            Values::Vertex(n) => *n,
+            Values::Vector(_) => n * 24,
+            Values::Scalar(_) | Values::Count { .. } => n * 8,
+            Values::Kind | Values::Vertex => n,
+            Values::Id => n * 4,
         }
     }
 
-    /// Appends the raw little-endian values to `out`.
-    fn write_raw(&self, out: &mut Vec<u8>) {
-        match self {
-            Values::Vec3(v) => v
-                .iter()
+    /// Writes the raw little-endian values.
+    fn write_raw<W: Write>(&self, f: &dyn Frame, out: &mut W) -> io::Result<()> {
+        let n = f.len() as i64;
+        match *self {
+            Values::Vector(w) => vectors(f, w)
                 .flatten()
-                .for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
-            Values::F64(v) => v.iter().for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
-            Values::U8(v) => out.extend_from_slice(v),
-            Values::U32(v) => v.iter().for_each(|x| out.extend_from_slice(&x.to_le_bytes())),
-            Values::Count { n, from } => {
-                (0..*n as i64).for_each(|i| out.extend_from_slice(&(from + i).to_le_bytes()))
-            }
-            Values::Vertex(n) => out.resize(out.len() + n, 1),
+                .try_for_each(|x| out.write_all(&x.to_le_bytes())),
+            Values::Scalar(w) => scalars(f, w).try_for_each(|x| out.write_all(&x.to_le_bytes())),
+            Values::Kind => kinds(f).try_for_each(|x| out.write_all(&[x])),
+            Values::Id => ids(f).try_for_each(|x| out.write_all(&x.to_le_bytes())),
+            Values::Count { from } => (0..n).try_for_each(|i| out.write_all(&(from + i).to_le_bytes())),
+            Values::Vertex => (0..n).try_for_each(|_| out.write_all(&[1])),
         }
     }
 
-    /// Appends the array `name` as ASCII text (see [`super::ascii_array`]).
-    fn write_ascii(&self, out: &mut String, name: &str) {
+    /// Writes the array `name` as ASCII text (see [`super::ascii_array`]).
+    fn write_ascii(&self, f: &dyn Frame, out: &mut dyn Write, name: &str) -> io::Result<()> {
         let ty = self.vtk_type();
+        let n = f.len() as i64;
         let text = |x: &dyn std::fmt::Display| x.to_string();
-        match self {
-            Values::Vec3(v) => vector_array(out, name, v),
-            Values::F64(v) => scalar_array(out, name, ty, v.iter().map(|x| format!("{x:.9e}"))),
-            Values::U8(v) => scalar_array(out, name, ty, v.iter().map(|x| text(x))),
-            Values::U32(v) => scalar_array(out, name, ty, v.iter().map(|x| text(x))),
-            Values::Count { n, from } => {
-                scalar_array(out, name, ty, (0..*n as i64).map(|i| text(&(from + i))))
-            }
-            Values::Vertex(n) => scalar_array(out, name, ty, (0..*n).map(|_| "1".to_string())),
+        match *self {
+            Values::Vector(w) => vector_array(out, name, vectors(f, w)),
+            Values::Scalar(w) => scalar_array(out, name, ty, scalars(f, w).map(|x| format!("{x:.9e}"))),
+            Values::Kind => scalar_array(out, name, ty, kinds(f).map(|x| text(&x))),
+            Values::Id => scalar_array(out, name, ty, ids(f).map(|x| text(&x))),
+            Values::Count { from } => scalar_array(out, name, ty, (0..n).map(|i| text(&(from + i)))),
+            Values::Vertex => scalar_array(out, name, ty, (0..n).map(|_| "1".to_string())),
         }
     }
 }
@@ -97,51 +153,59 @@ impl Values<'_> {
 /// adds its XML and 8 bytes of length a array).
 pub const BINARY_BYTES_PER_PARTICLE: usize = 94;
 
-/// The arrays of a snapshot's file, by section: point data (`Velocity`, `Density`, `Pressure`,
+/// The arrays of a frame's file, by section: point data (`Velocity`, `Density`, `Pressure`,
 /// `Kind`, `Id` and, where every particle has one, `KernelSumDensity`), then `Points`, then the
 /// cells.
-fn arrays(s: &Snapshot) -> [Vec<(&'static str, Values<'_>)>; 3] {
-    let n = s.pos.len();
+fn arrays(f: &dyn Frame) -> [Vec<(&'static str, Values)>; 3] {
     let mut point_data = vec![
-        ("Velocity", Values::Vec3(&s.vel)),
-        ("Density", Values::F64(&s.rho)),
-        ("Pressure", Values::F64(&s.press)),
-        ("Kind", Values::U8(&s.kind)),
-        ("Id", Values::U32(&s.id)),
+        ("Velocity", Values::Vector(FrameVector::Velocity)),
+        ("Density", Values::Scalar(FrameScalar::Density)),
+        ("Pressure", Values::Scalar(FrameScalar::Pressure)),
+        ("Kind", Values::Kind),
+        ("Id", Values::Id),
     ];
-    if s.kernel_sum.len() == n {
-        point_data.push(("KernelSumDensity", Values::F64(&s.kernel_sum)));
+    if f.has_kernel_sum() {
+        point_data.push(("KernelSumDensity", Values::Scalar(FrameScalar::KernelSum)));
     }
     [
         point_data,
-        vec![("Points", Values::Vec3(&s.pos))],
+        vec![("Points", Values::Vector(FrameVector::Position))],
         vec![
-            ("connectivity", Values::Count { n, from: 0 }),
-            ("offsets", Values::Count { n, from: 1 }),
-            ("types", Values::Vertex(n)),
+            ("connectivity", Values::Count { from: 0 }),
+            ("offsets", Values::Count { from: 1 }),
+            ("types", Values::Vertex),
         ],
     ]
 }
 
-/// Renders a snapshot as a VTK XML UnstructuredGrid with one vertex cell per particle and the
+/// Renders a frame into memory: [`write_vtu`] into a `Vec` (for tests and small files; output
+/// files are streamed).
+pub fn render_vtu(f: &dyn Frame, encoding: VtuEncoding) -> Vec<u8> {
+    let mut out = Vec::new();
+    // writing into a Vec cannot fail
+    let _ = write_vtu(f, encoding, &mut out);
+    out
+}
+
+/// Writes a frame as a VTK XML UnstructuredGrid with one vertex cell per particle and the
 /// point data `Velocity` (3 components), `Density`, `Pressure`, `Kind` (0 fluid, 1 wall), `Id`
-/// and, where the snapshot has them for every particle, `KernelSumDensity` (`sum_b m_b W_ab`,
-/// [`sph_solver::Core::kernel_sum_densities`]), in the given encoding (see the module).
-pub fn render_vtu(s: &Snapshot, encoding: VtuEncoding) -> Vec<u8> {
-    let n = s.pos.len();
-    let sections = arrays(s);
+/// and, where the frame has them for every particle, `KernelSumDensity` (`sum_b m_b W_ab`,
+/// [`sph_solver::Core::kernel_sum_densities`]), in the given encoding (see the module). The
+/// values are read from the frame a block at a time as they are written: nothing of the size of
+/// the frame is held.
+pub fn write_vtu<W: Write>(f: &dyn Frame, encoding: VtuEncoding, out: &mut W) -> io::Result<()> {
+    let n = f.len();
+    let sections = arrays(f);
     let binary = encoding == VtuEncoding::Binary;
-    let raw_len: usize = sections.iter().flatten().map(|(_, v)| 8 + v.byte_len()).sum();
-    let mut xml = String::with_capacity(if binary { 2048 } else { n * 160 + 2048 });
-    xml.push_str("<?xml version=\"1.0\"?>\n");
+    out.write_all(b"<?xml version=\"1.0\"?>\n")?;
     // the `UInt64` length headers need the format's version 1.0; ASCII files keep 0.1
-    xml.push_str(if binary {
-        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+    out.write_all(if binary {
+        b"<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
     } else {
-        "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-    });
-    xml.push_str("  <UnstructuredGrid>\n");
-    let _ = writeln!(xml, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">");
+        b"<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    })?;
+    out.write_all(b"  <UnstructuredGrid>\n")?;
+    writeln!(out, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">")?;
     let mut offset = 0usize;
     let tags = [
         "PointData Scalars=\"Density\" Vectors=\"Velocity\"",
@@ -149,45 +213,42 @@ pub fn render_vtu(s: &Snapshot, encoding: VtuEncoding) -> Vec<u8> {
         "Cells",
     ];
     for (tag, arrays) in tags.iter().zip(&sections) {
-        let _ = writeln!(xml, "      <{tag}>");
+        writeln!(out, "      <{tag}>")?;
         for (name, values) in arrays {
             if !binary {
-                values.write_ascii(&mut xml, name);
+                values.write_ascii(f, out, name)?;
                 continue;
             }
-            let _ = write!(
-                xml,
+            write!(
+                out,
                 "        <DataArray type=\"{}\" Name=\"{name}\"",
                 values.vtk_type()
-            );
+            )?;
             if values.components() > 1 {
-                let _ = write!(xml, " NumberOfComponents=\"{}\"", values.components());
+                write!(out, " NumberOfComponents=\"{}\"", values.components())?;
             }
-            let _ = writeln!(xml, " format=\"appended\" offset=\"{offset}\"/>");
-            offset += 8 + values.byte_len();
+            writeln!(out, " format=\"appended\" offset=\"{offset}\"/>")?;
+            offset += 8 + values.byte_len(n);
         }
         let closing = tag.split(' ').next().unwrap_or(tag);
-        let _ = writeln!(xml, "      </{closing}>");
+        writeln!(out, "      </{closing}>")?;
     }
-    xml.push_str("    </Piece>\n  </UnstructuredGrid>\n");
+    out.write_all(b"    </Piece>\n  </UnstructuredGrid>\n")?;
     if !binary {
-        xml.push_str("</VTKFile>\n");
-        return xml.into_bytes();
+        return out.write_all(b"</VTKFile>\n");
     }
-    xml.push_str("  <AppendedData encoding=\"raw\">\n   _");
-    let mut out = xml.into_bytes();
-    out.reserve(raw_len + 64);
+    out.write_all(b"  <AppendedData encoding=\"raw\">\n   _")?;
     for (_, values) in sections.iter().flatten() {
-        out.extend_from_slice(&(values.byte_len() as u64).to_le_bytes());
-        values.write_raw(&mut out);
+        out.write_all(&(values.byte_len(n) as u64).to_le_bytes())?;
+        values.write_raw(f, out)?;
     }
-    out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
-    out
+    out.write_all(b"\n  </AppendedData>\n</VTKFile>\n")
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use sph_solver::Snapshot;
 
     fn particles(n: usize) -> Snapshot {
         Snapshot {

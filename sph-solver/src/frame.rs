@@ -1,0 +1,186 @@
+//! An output frame read in chunks: a writer takes the state array by array, a block of particles
+//! at a time, so writing a frame never holds a copy of the whole state (a [`Snapshot`] of a
+//! 3D case is 77 B a particle; a frame read live from the solver adds only its kernel sums, 8 B).
+
+use crate::diagnostics::{Snapshot, KIND_FLUID, KIND_WALL};
+use crate::solver_core::Core;
+use sph_kernels::{Real, Vector};
+
+/// A three-component array of a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrameVector {
+    /// Positions (2D padded with z = 0).
+    Position,
+    /// Velocities.
+    Velocity,
+}
+
+/// A one-component real array of a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrameScalar {
+    /// Densities.
+    Density,
+    /// Pressures from the equation of state.
+    Pressure,
+    /// Kernel-sum densities (present where [`Frame::has_kernel_sum`]).
+    KernelSum,
+}
+
+/// The particles of one output instant, fluid (active only) then walls, in the order of
+/// [`Core::snapshot`]. Each `fill_*` writes the values of particles `start..start + out.len()`.
+pub trait Frame {
+    /// Simulated time (s).
+    fn time(&self) -> f64;
+    /// Number of particles.
+    fn len(&self) -> usize;
+    /// True when the frame has no particles.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// True when every particle has a kernel-sum density.
+    fn has_kernel_sum(&self) -> bool;
+    /// Values of a vector array.
+    fn fill_vector(&self, which: FrameVector, start: usize, out: &mut [[f64; 3]]);
+    /// Values of a real array.
+    fn fill_scalar(&self, which: FrameScalar, start: usize, out: &mut [f64]);
+    /// Kinds ([`KIND_FLUID`] or [`KIND_WALL`]).
+    fn fill_kind(&self, start: usize, out: &mut [u8]);
+    /// Stable ids.
+    fn fill_id(&self, start: usize, out: &mut [u32]);
+
+    /// The median over the fluid particles of the kernel-sum density over the density, as
+    /// [`Snapshot::kernel_sum_ratio`] computes it; `None` without fluid or kernel sums.
+    fn kernel_sum_ratio(&self) -> Option<f64> {
+        if !self.has_kernel_sum() {
+            return None;
+        }
+        const CHUNK: usize = 4096;
+        let (mut kind, mut sum, mut rho) = ([0u8; CHUNK], [0.0; CHUNK], [0.0; CHUNK]);
+        let mut r = Vec::new();
+        let mut start = 0;
+        while start < self.len() {
+            let m = CHUNK.min(self.len() - start);
+            self.fill_kind(start, &mut kind[..m]);
+            self.fill_scalar(FrameScalar::KernelSum, start, &mut sum[..m]);
+            self.fill_scalar(FrameScalar::Density, start, &mut rho[..m]);
+            for i in 0..m {
+                if kind[i] == KIND_FLUID {
+                    r.push(sum[i] / rho[i]);
+                }
+            }
+            start += m;
+        }
+        if r.is_empty() {
+            return None;
+        }
+        let mid = r.len() / 2;
+        let (_, m, _) = r.select_nth_unstable_by(mid, f64::total_cmp);
+        Some(*m)
+    }
+}
+
+impl Frame for Snapshot {
+    fn time(&self) -> f64 {
+        self.time
+    }
+    fn len(&self) -> usize {
+        self.pos.len()
+    }
+    fn has_kernel_sum(&self) -> bool {
+        self.kernel_sum.len() == self.pos.len()
+    }
+    fn fill_vector(&self, which: FrameVector, start: usize, out: &mut [[f64; 3]]) {
+        let v = match which {
+            FrameVector::Position => &self.pos,
+            FrameVector::Velocity => &self.vel,
+        };
+        out.copy_from_slice(&v[start..start + out.len()]);
+    }
+    fn fill_scalar(&self, which: FrameScalar, start: usize, out: &mut [f64]) {
+        let v = match which {
+            FrameScalar::Density => &self.rho,
+            FrameScalar::Pressure => &self.press,
+            FrameScalar::KernelSum => &self.kernel_sum,
+        };
+        out.copy_from_slice(&v[start..start + out.len()]);
+    }
+    fn fill_kind(&self, start: usize, out: &mut [u8]) {
+        out.copy_from_slice(&self.kind[start..start + out.len()]);
+    }
+    fn fill_id(&self, start: usize, out: &mut [u32]) {
+        out.copy_from_slice(&self.id[start..start + out.len()]);
+    }
+}
+
+/// A frame read from the solver's own arrays, with its kernel sums computed once
+/// ([`Core::kernel_sum_densities`]).
+pub(crate) struct LiveFrame<'a, V: Vector> {
+    pub core: &'a Core<V>,
+    pub kernel_sum: Vec<f64>,
+}
+
+impl<V: Vector> LiveFrame<'_, V> {
+    fn fluid(&self) -> usize {
+        self.core.fluid.n_active
+    }
+
+    /// Calls `f(i, from_fluid, index)` for each frame particle `start + i` of a block of `m`.
+    fn each(&self, start: usize, m: usize, mut f: impl FnMut(usize, bool, usize)) {
+        let n = self.fluid();
+        for i in 0..m {
+            let p = start + i;
+            if p < n {
+                f(i, true, p);
+            } else {
+                f(i, false, p - n);
+            }
+        }
+    }
+}
+
+impl<V: Vector> Frame for LiveFrame<'_, V> {
+    fn time(&self) -> f64 {
+        self.core.time
+    }
+    fn len(&self) -> usize {
+        self.fluid() + self.core.wall_pos().len()
+    }
+    fn has_kernel_sum(&self) -> bool {
+        self.kernel_sum.len() == self.len()
+    }
+    fn fill_vector(&self, which: FrameVector, start: usize, out: &mut [[f64; 3]]) {
+        let (f, w) = (&self.core.fluid, &self.core.walls);
+        let (fv, wv) = match which {
+            FrameVector::Position => (&f.pos, &w.pos),
+            FrameVector::Velocity => (&f.vel, &w.vel),
+        };
+        self.each(start, out.len(), |i, fluid, k| {
+            out[i] = if fluid { fv[k] } else { wv[k] }.to_xyz();
+        });
+    }
+    fn fill_scalar(&self, which: FrameScalar, start: usize, out: &mut [f64]) {
+        if which == FrameScalar::KernelSum {
+            out.copy_from_slice(&self.kernel_sum[start..start + out.len()]);
+            return;
+        }
+        let (f, w, eos) = (&self.core.fluid, &self.core.walls, &self.core.eos);
+        self.each(start, out.len(), |i, fluid, k| {
+            let rho = if fluid { f.rho[k] } else { w.rho[k] };
+            out[i] = match which {
+                FrameScalar::Pressure => eos.pressure(rho).to_f64(),
+                _ => rho.to_f64(),
+            };
+        });
+    }
+    fn fill_kind(&self, start: usize, out: &mut [u8]) {
+        self.each(start, out.len(), |i, fluid, _| {
+            out[i] = if fluid { KIND_FLUID } else { KIND_WALL };
+        });
+    }
+    fn fill_id(&self, start: usize, out: &mut [u32]) {
+        let (f, w) = (&self.core.fluid, &self.core.walls);
+        self.each(start, out.len(), |i, fluid, k| {
+            out[i] = if fluid { f.id[k] } else { w.id[k] };
+        });
+    }
+}
