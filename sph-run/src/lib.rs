@@ -33,7 +33,7 @@
 //!
 //! let out = std::env::temp_dir().join(format!("sph-run-doc-{}", std::process::id()));
 //! let opts = RunOptions { out_dir: out.clone(), ..Default::default() };
-//! let summary = run(&setup, &opts).unwrap();
+//! let summary = run(setup, &opts).unwrap();
 //! assert_eq!(summary.outputs, 3); // t = 0, 0.001 and 0.002 s
 //! assert!(summary.time >= 0.002);
 //! # std::fs::remove_dir_all(&out).unwrap();

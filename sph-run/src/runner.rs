@@ -9,7 +9,7 @@ use crate::progress::Progress;
 use crate::schedule::Every;
 use sph_solver::case::ProbeSettings;
 use sph_solver::probe::probe_columns;
-use sph_solver::{build_simulation, Setup, Simulation, SolverError, StepReport};
+use sph_solver::{build_simulation_from, Setup, Simulation, SolverError, StepReport};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -120,10 +120,11 @@ pub enum RunError {
     Resume(#[from] ResumeError),
 }
 
-/// Runs `setup` from t = 0 to its end time.
-pub fn run(setup: &Setup, opts: &RunOptions) -> Result<RunSummary, RunError> {
-    let mut sim = build(setup, opts)?;
-    run_simulation(sim.as_mut(), setup, opts)
+/// Runs `setup` from t = 0 to its end time. The solver is built from the setup's particles,
+/// taken out of it ([`Setup::take_particles`]), so the run does not hold them twice.
+pub fn run(mut setup: Setup, opts: &RunOptions) -> Result<RunSummary, RunError> {
+    let mut sim = build(&mut setup, opts)?;
+    run_simulation(sim.as_mut(), &setup, opts)
 }
 
 /// Continues a run from `checkpoint` (read from `opts.out_dir`, of the same case: see
@@ -132,8 +133,9 @@ pub fn run(setup: &Setup, opts: &RunOptions) -> Result<RunSummary, RunError> {
 /// Nothing in the folder is changed before the solver state is restored; then the CSV files are
 /// cut back to their length at the checkpoint, the PVD rewritten to the outputs up to it and VTU
 /// files numbered after them removed (see [`OutputWriter::reopen`]).
-pub fn resume(setup: &Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Result<RunSummary, RunError> {
-    let mut sim = build(setup, opts)?;
+pub fn resume(mut setup: Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Result<RunSummary, RunError> {
+    let mut sim = build(&mut setup, opts)?;
+    let setup = &setup;
     sim.restore_state(&checkpoint.solver)
         .map_err(|e| ResumeError::File {
             path: opts.out_dir.join(CHECKPOINT_FILE).display().to_string(),
@@ -161,8 +163,9 @@ pub fn resume(setup: &Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Resul
     rayon::scope(|_| run_loop(sim.as_mut(), setup, opts, Some(checkpoint.run)))
 }
 
-fn build(setup: &Setup, opts: &RunOptions) -> Result<Box<dyn Simulation>, RunError> {
-    build_simulation(setup).map_err(|source| RunError::Solver {
+fn build(setup: &mut Setup, opts: &RunOptions) -> Result<Box<dyn Simulation>, RunError> {
+    let particles = setup.take_particles();
+    build_simulation_from(setup, particles).map_err(|source| RunError::Solver {
         source,
         outputs: 0,
         dir: opts.out_dir.display().to_string(),
@@ -196,7 +199,7 @@ fn lost_too_much(
     outputs: usize,
     dir: &str,
 ) -> Option<RunError> {
-    let fluid = setup.particles().fluid_pos.len();
+    let fluid = setup.fluid_count();
     let lost = fluid.saturating_sub(sim.active_fluid());
     let limit = setup.case().run_limits.max_lost_fraction;
     (lost as f64 > limit * fluid as f64).then(|| {

@@ -4,6 +4,7 @@
 //! step is static.
 
 use crate::case::{
+    BuiltParticles,
     BoundaryKind, DdtScheme, KernelKind, MdbcMode, MdbcVariant, ProbeSettings, Setup, ViscosityKind,
 };
 use crate::checkpoint::CheckpointError;
@@ -118,43 +119,49 @@ where
     }
 }
 
-/// Builds the monomorphised solver the case asks for.
+/// Builds the monomorphised solver the case asks for, from a copy of the setup's particles.
 pub fn build_simulation(setup: &Setup) -> Result<Box<dyn Simulation>, SolverError> {
+    build_simulation_from(setup, setup.particles().clone())
+}
+
+/// [`build_simulation`] from particles taken out of the setup ([`Setup::take_particles`]): each
+/// array is converted into the solver's as it is consumed, so the run never holds the built
+/// particles beside its own.
+pub fn build_simulation_from(setup: &Setup, particles: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     match setup.dim() {
-        2 => with_kernel::<DVec2>(setup),
-        _ => with_kernel::<DVec3>(setup),
+        2 => with_kernel::<DVec2>(setup, particles),
+        _ => with_kernel::<DVec3>(setup, particles),
     }
 }
 
-fn with_kernel<V: Vector<Real = f64>>(s: &Setup) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_kernel<V: Vector<Real = f64>>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     match s.case().kernel {
-        KernelKind::WendlandC2 => with_ddt::<V, WendlandC2>(s),
-        KernelKind::WendlandC4 => with_ddt::<V, WendlandC4>(s),
-        KernelKind::CubicSpline => with_ddt::<V, CubicSpline>(s),
+        KernelKind::WendlandC2 => with_ddt::<V, WendlandC2>(s, p),
+        KernelKind::WendlandC4 => with_ddt::<V, WendlandC4>(s, p),
+        KernelKind::CubicSpline => with_ddt::<V, CubicSpline>(s, p),
     }
 }
 
-fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     let d = &s.case().ddt;
     let policy = d.policy(&s.case().boundary);
     let delta = d.delta();
     if delta == 0.0 {
-        return with_walls::<V, K, _>(s, NoDiffusion);
+        return with_walls::<V, K, _>(s, p, NoDiffusion);
     }
     match d.scheme {
-        DdtScheme::None => with_walls::<V, K, _>(s, NoDiffusion),
-        DdtScheme::Molteni => with_walls::<V, K, _>(s, Molteni::new(delta, s.h(), s.c0(), policy)),
-        DdtScheme::Ferrari => with_walls::<V, K, _>(s, Ferrari::new(delta, policy)),
-        DdtScheme::Antuono => with_walls::<V, K, _>(s, Antuono::new(delta, s.h(), s.c0(), policy)),
-        DdtScheme::Green => with_walls::<V, K, _>(s, Green::new(delta, policy)),
+        DdtScheme::None => with_walls::<V, K, _>(s, p, NoDiffusion),
+        DdtScheme::Molteni => with_walls::<V, K, _>(s, p, Molteni::new(delta, s.h(), s.c0(), policy)),
+        DdtScheme::Ferrari => with_walls::<V, K, _>(s, p, Ferrari::new(delta, policy)),
+        DdtScheme::Antuono => with_walls::<V, K, _>(s, p, Antuono::new(delta, s.h(), s.c0(), policy)),
+        DdtScheme::Green => with_walls::<V, K, _>(s, p, Green::new(delta, policy)),
         // Without vertical gravity the hydrostatic correction `rho^H_ab` is exactly zero and
         // Fourtakas is Molteni with the same near-wall policy: the scene does not pay for the
         // series it would evaluate to zero (bitwise the same result, `fourtakas_without_gravity`).
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
-            with_walls::<V, K, _>(s, Molteni::new(delta, s.h(), s.c0(), policy))
+            with_walls::<V, K, _>(s, p, Molteni::new(delta, s.h(), s.c0(), policy))
         }
-        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
-            s,
+        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(s, p,
             Fourtakas::new(
                 delta,
                 s.h(),
@@ -171,13 +178,14 @@ fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup) -> Result<Box<dyn Simul
 
 fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
     s: &Setup,
+    p: BuiltParticles,
     ddt: D,
 ) -> Result<Box<dyn Simulation>, SolverError> {
-    if s.particles().wall_pos.is_empty() {
-        return with_viscosity::<V, K, D, _>(s, ddt, NoWalls);
+    if p.wall_pos.is_empty() {
+        return with_viscosity::<V, K, D, _>(s, p, ddt, NoWalls);
     }
     match s.case().boundary {
-        BoundaryKind::Dbc => with_viscosity::<V, K, D, _>(s, ddt, Walls::Dbc(Dbc { rho0: s.case().rho0 })),
+        BoundaryKind::Dbc => with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Dbc(Dbc { rho0: s.case().rho0 })),
         BoundaryKind::Mdbc {
             velocity,
             det_min,
@@ -202,31 +210,32 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
                 }
                 m.no_penetration = no_penetration;
             }
-            with_viscosity::<V, K, D, _>(s, ddt, Walls::Mdbc(m))
+            with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Mdbc(m))
         }
     }
 }
 
 fn with_viscosity<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>(
     s: &Setup,
+    p: BuiltParticles,
     ddt: D,
     walls: B,
 ) -> Result<Box<dyn Simulation>, SolverError> {
     match s.case().viscosity {
-        ViscosityKind::None => finish::<V, K, D, B, _>(s, ddt, walls, Inviscid),
-        ViscosityKind::Artificial { alpha: 0.0 } => finish::<V, K, D, B, _>(s, ddt, walls, Inviscid),
+        ViscosityKind::None => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
+        ViscosityKind::Artificial { alpha: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
         ViscosityKind::Artificial { alpha } => {
-            finish::<V, K, D, B, _>(s, ddt, walls, Artificial { alpha, h: s.h() })
+            finish::<V, K, D, B, _>(s, p, ddt, walls, Artificial { alpha, h: s.h() })
         }
-        ViscosityKind::Laminar { nu: 0.0 } => finish::<V, K, D, B, _>(s, ddt, walls, Inviscid),
-        ViscosityKind::Laminar { nu } => finish::<V, K, D, B, _>(s, ddt, walls, Laminar { nu0: nu }),
+        ViscosityKind::Laminar { nu: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
+        ViscosityKind::Laminar { nu } => finish::<V, K, D, B, _>(s, p, ddt, walls, Laminar { nu0: nu }),
     }
 }
 
 /// Gravity is not a type choice: it is one vector addition per particle (a zero vector for a
 /// case without gravity), where a type of its own would double the number of force loops
 /// compiled (and the build time) to save that addition.
-fn finish<V, K, D, B, Vi>(s: &Setup, ddt: D, walls: B, visc: Vi) -> Result<Box<dyn Simulation>, SolverError>
+fn finish<V, K, D, B, Vi>(s: &Setup, p: BuiltParticles, ddt: D, walls: B, visc: Vi) -> Result<Box<dyn Simulation>, SolverError>
 where
     V: Vector<Real = f64>,
     K: Kernel,
@@ -235,15 +244,9 @@ where
     Vi: Viscosity<V>,
 {
     let gravity = V::from_f64_slice(&s.gravity());
-    let mut solver = Solver::<V, K, D, B, Vi>::new(
-        params_of::<V>(s),
-        ddt,
-        walls,
-        visc,
-        gravity,
-        fluid_of(s),
-        walls_of(s),
-    )?;
+    let (fluid, walls_particles) = particles_from(s, p);
+    let mut solver =
+        Solver::<V, K, D, B, Vi>::new(params_of::<V>(s), ddt, walls, visc, gravity, fluid, walls_particles)?;
     configure(solver.core_mut(), s)?;
     Ok(Box::new(solver))
 }
@@ -284,29 +287,65 @@ pub fn params_of<V: Vector<Real = f64>>(s: &Setup) -> Params<V> {
     }
 }
 
-/// The fluid particles of a case.
+/// The fluid particles of a case (a copy of the setup's).
 pub fn fluid_of<V: Vector<Real = f64>>(s: &Setup) -> FluidParticles<V> {
-    let p = &s.particles();
-    FluidParticles::new(
-        p.fluid_pos.iter().map(|x| V::from_f64_slice(x)).collect(),
-        p.fluid_vel.iter().map(|x| V::from_f64_slice(x)).collect(),
-        p.fluid_rho.clone(),
+    let p = s.particles();
+    fluid_from(p.fluid_pos.clone(), p.fluid_vel.clone(), p.fluid_rho.clone())
+}
+
+/// The wall particles of a case (density `rho0`, ids after the fluid's, mDBC normals; a copy
+/// of the setup's).
+pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
+    let p = s.particles();
+    walls_from(
+        s,
+        p.fluid_pos.len(),
+        p.wall_pos.clone(),
+        p.wall_normal.clone(),
+        &p.wall_group,
     )
 }
 
-/// The wall particles of a case (density `rho0`, ids after the fluid's, mDBC normals).
-pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
-    let p = &s.particles();
-    let mut w = WallParticles::new(
-        p.wall_pos.iter().map(|x| V::from_f64_slice(x)).collect(),
-        vec![s.case().rho0; p.wall_pos.len()],
-        p.fluid_pos.len() as u32,
-    );
-    if p.wall_normal.len() == p.wall_pos.len() {
-        w.set_normals(p.wall_normal.iter().map(|x| V::from_f64_slice(x)).collect());
+/// The solver's fluid and wall particles from the built ones, each array consumed as it is
+/// converted (in place where the solver's vector is the built `[f64; 3]`'s size, as in 3D).
+fn particles_from<V: Vector<Real = f64>>(s: &Setup, p: BuiltParticles) -> (FluidParticles<V>, WallParticles<V>) {
+    let n_fluid = p.fluid_pos.len();
+    let BuiltParticles {
+        fluid_pos,
+        fluid_vel,
+        fluid_rho,
+        wall_pos,
+        wall_normal,
+        wall_group,
+        ..
+    } = p;
+    let fluid = fluid_from(fluid_pos, fluid_vel, fluid_rho);
+    (fluid, walls_from(s, n_fluid, wall_pos, wall_normal, &wall_group))
+}
+
+fn vectors<V: Vector<Real = f64>>(v: Vec<[f64; 3]>) -> Vec<V> {
+    v.into_iter().map(|x| V::from_f64_slice(&x)).collect()
+}
+
+fn fluid_from<V: Vector<Real = f64>>(pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>, rho: Vec<f64>) -> FluidParticles<V> {
+    let pos = vectors(pos);
+    FluidParticles::new(pos, vectors(vel), rho)
+}
+
+fn walls_from<V: Vector<Real = f64>>(
+    s: &Setup,
+    n_fluid: usize,
+    pos: Vec<[f64; 3]>,
+    normal: Vec<[f64; 3]>,
+    group: &[u16],
+) -> WallParticles<V> {
+    let n = pos.len();
+    let mut w = WallParticles::new(vectors(pos), vec![s.case().rho0; n], n_fluid as u32);
+    if normal.len() == n {
+        w.set_normals(vectors(normal));
     }
-    if p.wall_group.len() == p.wall_pos.len() {
-        w.group = p.wall_group.iter().map(|&g| g as u32).collect();
+    if group.len() == n {
+        w.group = group.iter().map(|&g| g as u32).collect();
     }
     w
 }

@@ -64,7 +64,7 @@ pub use case::{load_case, parse_case, Case, CaseError, Setup};
 pub use checkpoint::CheckpointError;
 pub use damping::DampingZone;
 pub use diagnostics::{Diagnostics, Snapshot, KIND_FLUID, KIND_WALL};
-pub use dispatch::{build_simulation, fluid_of, params_of, walls_of, Simulation};
+pub use dispatch::{build_simulation, build_simulation_from, fluid_of, params_of, walls_of, Simulation};
 pub use eos::{Tait, GAMMA};
 pub use error::SolverError;
 pub use frame::{Frame, FrameScalar, FrameVector};

@@ -60,6 +60,7 @@ pub(super) fn build(ck: &Checker<'_>, mut case: Case, checked: Checked) -> Resul
         gravity,
         domain_min,
         domain_max,
+        counts: (parts.fluid_pos.len(), parts.wall_pos.len()),
         particles: parts,
         wall_groups,
     })

@@ -19,6 +19,8 @@ pub struct Setup {
     pub(super) domain_min: [f64; 3],
     pub(super) domain_max: [f64; 3],
     pub(super) particles: BuiltParticles,
+    /// Fluid and wall particles as built (kept when the particles are taken).
+    pub(super) counts: (usize, usize),
     pub(super) wall_groups: Vec<WallGroup>,
 }
 
@@ -77,9 +79,27 @@ impl Setup {
         self.domain_max
     }
 
-    /// The particles.
+    /// The particles (empty once [`Setup::take_particles`] took them).
     pub fn particles(&self) -> &BuiltParticles {
         &self.particles
+    }
+
+    /// Takes the particles out of the setup, leaving it none, so a solver built from them
+    /// ([`build_simulation_from`](crate::build_simulation_from)) does not hold them twice (the
+    /// built particles are 64 B a fluid particle and 50 B a wall particle). The counts stay
+    /// ([`Setup::fluid_count`], [`Setup::wall_count`]).
+    pub fn take_particles(&mut self) -> BuiltParticles {
+        std::mem::take(&mut self.particles)
+    }
+
+    /// Fluid particles as built.
+    pub fn fluid_count(&self) -> usize {
+        self.counts.0
+    }
+
+    /// Wall particles as built.
+    pub fn wall_count(&self) -> usize {
+        self.counts.1
     }
 
     /// The wall groups (tanks, wall boxes, then cylinders, in case-file order);

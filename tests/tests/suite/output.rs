@@ -91,7 +91,7 @@ fn run_writes_valid_vtu_pvd_and_csv() {
     let s = setup(TINY);
     let dir = temp_dir("output");
     let summary = run(
-        &s,
+        s.clone(),
         &RunOptions {
             out_dir: dir.clone(),
             ..Default::default()
@@ -127,7 +127,7 @@ fn binary_and_ascii_vtu_hold_the_same_particles() {
             out_dir: dir.clone(),
             ..Default::default()
         };
-        run(s, &opts).unwrap();
+        run(s.clone(), &opts).unwrap();
         let bytes = std::fs::read(dir.join("tiny_0005.vtu")).unwrap();
         read.push((bytes.clone(), read_vtu(&bytes).unwrap()));
         let _ = std::fs::remove_dir_all(&dir);
@@ -189,7 +189,7 @@ fn blow_up_stops_with_diagnosis_and_keeps_outputs() {
     );
     let dir = temp_dir("blowup");
     let err = run(
-        &s,
+        s.clone(),
         &RunOptions {
             out_dir: dir.clone(),
             ..Default::default()

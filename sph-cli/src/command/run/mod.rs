@@ -104,8 +104,8 @@ pub fn run(args: RunArgs) -> ExitCode {
         sph_solver::Isa::current().name()
     );
     let result = match checkpoint {
-        Some(c) => sph_run::runner::resume(&setup, &opts, c),
-        None => sph_run::run(&setup, &opts),
+        Some(c) => sph_run::runner::resume(setup, &opts, c),
+        None => sph_run::run(setup, &opts),
     };
     // the folder stays locked until the run's files are all written
     drop(folder);
