@@ -2,7 +2,7 @@
 
 use crate::output::{write_normals_vtu, OutputError, BINARY_BYTES_PER_PARTICLE};
 use sph_solver::case::{BoundaryKind, VtuEncoding};
-use sph_solver::{build_simulation, Setup, SolverError};
+use sph_solver::{build_simulation, Setup, Simulation, SolverError};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -52,6 +52,18 @@ pub fn check(setup: &Setup) -> Result<CheckReport, CheckError> {
 ///   step; the step can shrink later, so the run may take more).
 pub fn check_run(setup: &Setup, checkpoint_every: Option<f64>) -> Result<CheckReport, CheckError> {
     let mut sim = build_simulation(setup)?;
+    check_built(setup, sim.as_mut(), checkpoint_every)
+}
+
+/// [`check_run`] with the simulation already built from the setup (the one the run then
+/// continues: `sph run` builds its solver once, from the particles it takes out of the setup).
+/// The estimate is a force evaluation of the initial state, which every step begins with anew, so
+/// the run that follows is the run of a fresh build.
+pub fn check_built(
+    setup: &Setup,
+    sim: &mut dyn Simulation,
+    checkpoint_every: Option<f64>,
+) -> Result<CheckReport, CheckError> {
     let dt = sim.estimate_time_step();
     let time = &setup.case().time;
     if !(dt.is_finite() && dt > 0.0) {
@@ -83,8 +95,8 @@ pub fn check_run(setup: &Setup, checkpoint_every: Option<f64>) -> Result<CheckRe
         )));
     }
     Ok(CheckReport {
-        fluid: setup.particles().fluid_pos.len(),
-        walls: setup.particles().wall_pos.len(),
+        fluid: setup.fluid_count(),
+        walls: setup.wall_count(),
         h: setup.h(),
         c0: setup.c0(),
         mass: setup.mass(),

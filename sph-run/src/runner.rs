@@ -127,6 +127,15 @@ pub fn run(mut setup: Setup, opts: &RunOptions) -> Result<RunSummary, RunError> 
     run_simulation(sim.as_mut(), &setup, opts)
 }
 
+/// [`run`] of a simulation already built from `setup` (and checked: [`crate::check_built`]).
+pub fn run_built(
+    setup: &Setup,
+    mut sim: Box<dyn Simulation>,
+    opts: &RunOptions,
+) -> Result<RunSummary, RunError> {
+    run_simulation(sim.as_mut(), setup, opts)
+}
+
 /// Continues a run from `checkpoint` (read from `opts.out_dir`, of the same case: see
 /// [`crate::resume::prepare`]) to the case's end time, appending to the outputs already there.
 ///
@@ -134,8 +143,17 @@ pub fn run(mut setup: Setup, opts: &RunOptions) -> Result<RunSummary, RunError> 
 /// cut back to their length at the checkpoint, the PVD rewritten to the outputs up to it and VTU
 /// files numbered after them removed (see [`OutputWriter::reopen`]).
 pub fn resume(mut setup: Setup, opts: &RunOptions, checkpoint: Checkpoint) -> Result<RunSummary, RunError> {
-    let mut sim = build(&mut setup, opts)?;
-    let setup = &setup;
+    let sim = build(&mut setup, opts)?;
+    resume_built(&setup, sim, opts, checkpoint)
+}
+
+/// [`resume`] into a simulation already built from `setup`.
+pub fn resume_built(
+    setup: &Setup,
+    mut sim: Box<dyn Simulation>,
+    opts: &RunOptions,
+    checkpoint: Checkpoint,
+) -> Result<RunSummary, RunError> {
     sim.restore_state(&checkpoint.solver)
         .map_err(|e| ResumeError::File {
             path: opts.out_dir.join(CHECKPOINT_FILE).display().to_string(),

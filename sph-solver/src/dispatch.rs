@@ -4,8 +4,8 @@
 //! step is static.
 
 use crate::case::{
-    BuiltParticles,
-    BoundaryKind, DdtScheme, KernelKind, MdbcMode, MdbcVariant, ProbeSettings, Setup, ViscosityKind,
+    BoundaryKind, BuiltParticles, DdtScheme, KernelKind, MdbcMode, MdbcVariant, ProbeSettings, Setup,
+    ViscosityKind,
 };
 use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
@@ -127,14 +127,20 @@ pub fn build_simulation(setup: &Setup) -> Result<Box<dyn Simulation>, SolverErro
 /// [`build_simulation`] from particles taken out of the setup ([`Setup::take_particles`]): each
 /// array is converted into the solver's as it is consumed, so the run never holds the built
 /// particles beside its own.
-pub fn build_simulation_from(setup: &Setup, particles: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
+pub fn build_simulation_from(
+    setup: &Setup,
+    particles: BuiltParticles,
+) -> Result<Box<dyn Simulation>, SolverError> {
     match setup.dim() {
         2 => with_kernel::<DVec2>(setup, particles),
         _ => with_kernel::<DVec3>(setup, particles),
     }
 }
 
-fn with_kernel<V: Vector<Real = f64>>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_kernel<V: Vector<Real = f64>>(
+    s: &Setup,
+    p: BuiltParticles,
+) -> Result<Box<dyn Simulation>, SolverError> {
     match s.case().kernel {
         KernelKind::WendlandC2 => with_ddt::<V, WendlandC2>(s, p),
         KernelKind::WendlandC4 => with_ddt::<V, WendlandC4>(s, p),
@@ -142,7 +148,10 @@ fn with_kernel<V: Vector<Real = f64>>(s: &Setup, p: BuiltParticles) -> Result<Bo
     }
 }
 
-fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_ddt<V: Vector<Real = f64>, K: Kernel>(
+    s: &Setup,
+    p: BuiltParticles,
+) -> Result<Box<dyn Simulation>, SolverError> {
     let d = &s.case().ddt;
     let policy = d.policy(&s.case().boundary);
     let delta = d.delta();
@@ -161,7 +170,9 @@ fn with_ddt<V: Vector<Real = f64>, K: Kernel>(s: &Setup, p: BuiltParticles) -> R
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
             with_walls::<V, K, _>(s, p, Molteni::new(delta, s.h(), s.c0(), policy))
         }
-        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(s, p,
+        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
+            s,
+            p,
             Fourtakas::new(
                 delta,
                 s.h(),
@@ -235,7 +246,13 @@ fn with_viscosity<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>, B: W
 /// Gravity is not a type choice: it is one vector addition per particle (a zero vector for a
 /// case without gravity), where a type of its own would double the number of force loops
 /// compiled (and the build time) to save that addition.
-fn finish<V, K, D, B, Vi>(s: &Setup, p: BuiltParticles, ddt: D, walls: B, visc: Vi) -> Result<Box<dyn Simulation>, SolverError>
+fn finish<V, K, D, B, Vi>(
+    s: &Setup,
+    p: BuiltParticles,
+    ddt: D,
+    walls: B,
+    visc: Vi,
+) -> Result<Box<dyn Simulation>, SolverError>
 where
     V: Vector<Real = f64>,
     K: Kernel,
@@ -245,8 +262,15 @@ where
 {
     let gravity = V::from_f64_slice(&s.gravity());
     let (fluid, walls_particles) = particles_from(s, p);
-    let mut solver =
-        Solver::<V, K, D, B, Vi>::new(params_of::<V>(s), ddt, walls, visc, gravity, fluid, walls_particles)?;
+    let mut solver = Solver::<V, K, D, B, Vi>::new(
+        params_of::<V>(s),
+        ddt,
+        walls,
+        visc,
+        gravity,
+        fluid,
+        walls_particles,
+    )?;
     configure(solver.core_mut(), s)?;
     Ok(Box::new(solver))
 }
@@ -308,7 +332,10 @@ pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
 
 /// The solver's fluid and wall particles from the built ones, each array consumed as it is
 /// converted (in place where the solver's vector is the built `[f64; 3]`'s size, as in 3D).
-fn particles_from<V: Vector<Real = f64>>(s: &Setup, p: BuiltParticles) -> (FluidParticles<V>, WallParticles<V>) {
+fn particles_from<V: Vector<Real = f64>>(
+    s: &Setup,
+    p: BuiltParticles,
+) -> (FluidParticles<V>, WallParticles<V>) {
     let n_fluid = p.fluid_pos.len();
     let BuiltParticles {
         fluid_pos,
@@ -327,7 +354,11 @@ fn vectors<V: Vector<Real = f64>>(v: Vec<[f64; 3]>) -> Vec<V> {
     v.into_iter().map(|x| V::from_f64_slice(&x)).collect()
 }
 
-fn fluid_from<V: Vector<Real = f64>>(pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>, rho: Vec<f64>) -> FluidParticles<V> {
+fn fluid_from<V: Vector<Real = f64>>(
+    pos: Vec<[f64; 3]>,
+    vel: Vec<[f64; 3]>,
+    rho: Vec<f64>,
+) -> FluidParticles<V> {
     let pos = vectors(pos);
     FluidParticles::new(pos, vectors(vel), rho)
 }

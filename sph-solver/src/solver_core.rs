@@ -248,12 +248,15 @@ impl<V: Vector> Core<V> {
         sc.order.clear();
         sc.order.extend_from_slice(order);
         let order = &sc.order;
-        permute(order, &mut f.pos, &mut sc.vec);
-        permute(order, &mut f.vel, &mut sc.vec);
-        permute(order, &mut f.pos_saved, &mut sc.vec);
-        permute(order, &mut f.vel_saved, &mut sc.vec);
-        permute(order, &mut f.rho, &mut sc.real);
-        permute(order, &mut f.rho_saved, &mut sc.real);
+        // the accelerations and density rates are the second buffers: the sort comes after the
+        // update that used them and before the force evaluation that overwrites them, so they
+        // hold nothing then (24 + 8 B a particle that a scratch array would add)
+        permute(order, &mut f.pos, &mut f.acc);
+        permute(order, &mut f.vel, &mut f.acc);
+        permute(order, &mut f.pos_saved, &mut f.acc);
+        permute(order, &mut f.vel_saved, &mut f.acc);
+        permute(order, &mut f.rho, &mut f.drho);
+        permute(order, &mut f.rho_saved, &mut f.drho);
         permute(order, &mut f.id, &mut sc.index);
         permute(order, &mut f.excluded, &mut sc.flag);
         f.n_active = self.fluid_grid.n_active();

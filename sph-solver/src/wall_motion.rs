@@ -37,6 +37,10 @@ impl<V: Vector> Core<V> {
             let (lo, hi) = (self.params.domain_min, self.params.domain_max);
             self.wall_grid.reserve(lo, hi, self.walls.len());
             self.move_walls(self.time)?;
+        } else {
+            // fixed walls were sorted once: their sort's second buffers are not needed again
+            self.scratch.vec = Vec::new();
+            self.scratch.real = Vec::new();
         }
         Ok(())
     }

@@ -81,7 +81,7 @@ pub fn run(args: RunArgs) -> ExitCode {
         Some(dir) => prepare::resume(&args, dir),
         None => prepare::fresh(&args),
     };
-    let (setup, manifest, checkpoint, folder) = match prepared {
+    let (setup, sim, manifest, checkpoint, folder) = match prepared {
         Ok(p) => p,
         Err(e) => return fail(&e),
     };
@@ -97,15 +97,15 @@ pub fn run(args: RunArgs) -> ExitCode {
     eprintln!(
         "running {} ({} fluid, {} wall particles) to t = {} s into {} ({})",
         setup.case().name,
-        setup.particles().fluid_pos.len(),
-        setup.particles().wall_pos.len(),
+        setup.fluid_count(),
+        setup.wall_count(),
         setup.case().time.end,
         out_dir.display(),
         sph_solver::Isa::current().name()
     );
     let result = match checkpoint {
-        Some(c) => sph_run::runner::resume(setup, &opts, c),
-        None => sph_run::run(setup, &opts),
+        Some(c) => sph_run::runner::resume_built(&setup, sim, &opts, c),
+        None => sph_run::run_built(&setup, sim, &opts),
     };
     // the folder stays locked until the run's files are all written
     drop(folder);

@@ -4,10 +4,27 @@ use super::RunArgs;
 use crate::limits::load_case_with;
 use sph_run::checkpoint::{Checkpoint, Manifest, MANIFEST_FILE};
 use sph_run::run_folder::RunFolder;
+use sph_solver::{build_simulation_from, Setup, Simulation};
 use std::path::{Path, PathBuf};
 
-/// What a run starts from: the case, its manifest, the checkpoint of a resume, the locked folder.
-pub type Prepared = (sph_solver::Setup, Manifest, Option<Checkpoint>, RunFolder);
+/// What a run starts from: the case, its solver (built once, from the particles taken out of the
+/// case, and checked), its manifest, the checkpoint of a resume, the locked folder.
+pub type Prepared = (
+    sph_solver::Setup,
+    Box<dyn Simulation>,
+    Manifest,
+    Option<Checkpoint>,
+    RunFolder,
+);
+
+/// Builds the solver from the particles taken out of `setup` and checks the run as `sph check`
+/// would ([`sph_run::check_built`]).
+fn build_checked(setup: &mut Setup, checkpoint_every: Option<f64>) -> Result<Box<dyn Simulation>, String> {
+    let particles = setup.take_particles();
+    let mut sim = build_simulation_from(setup, particles).map_err(|e| e.to_string())?;
+    sph_run::check_built(setup, sim.as_mut(), checkpoint_every).map_err(|e| e.to_string())?;
+    Ok(sim)
+}
 
 /// A resume: the folder locked first, then read back and checked (nothing in it is changed yet).
 pub fn resume(args: &RunArgs, dir: &Path) -> Result<Prepared, String> {
@@ -26,7 +43,8 @@ pub fn resume(args: &RunArgs, dir: &Path) -> Result<Prepared, String> {
     if args.checkpoint_every.is_some() {
         manifest.checkpoint_every = args.checkpoint_every;
     }
-    sph_run::check_run(&r.setup, manifest.checkpoint_every).map_err(|e| e.to_string())?;
+    let mut setup = r.setup;
+    let sim = build_checked(&mut setup, manifest.checkpoint_every)?;
     eprintln!(
         "resuming {} from t = {:.6} s ({} outputs so far) with the case {}",
         dir.display(),
@@ -34,7 +52,7 @@ pub fn resume(args: &RunArgs, dir: &Path) -> Result<Prepared, String> {
         r.checkpoint.run.series.len(),
         r.case_path.display()
     );
-    Ok((r.setup, manifest, Some(r.checkpoint), folder))
+    Ok((setup, sim, manifest, Some(r.checkpoint), folder))
 }
 
 /// A fresh run: the case loaded and checked in full before the output folder is touched; then
@@ -44,8 +62,8 @@ pub fn fresh(args: &RunArgs) -> Result<Prepared, String> {
     let Some(case) = args.case.as_deref() else {
         return Err("give a case file, or --resume DIR".into());
     };
-    let (text, setup) = load_case_with(case, &args.limits, args.end)?;
-    sph_run::check_run(&setup, args.checkpoint_every).map_err(|e| e.to_string())?;
+    let (text, mut setup) = load_case_with(case, &args.limits, args.end)?;
+    let sim = build_checked(&mut setup, args.checkpoint_every)?;
     let manifest = Manifest::new(
         case,
         &text,
@@ -67,5 +85,5 @@ pub fn fresh(args: &RunArgs) -> Result<Prepared, String> {
             out_dir.display()
         );
     }
-    Ok((setup, manifest, None, folder))
+    Ok((setup, sim, manifest, None, folder))
 }
