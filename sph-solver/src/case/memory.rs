@@ -10,28 +10,26 @@ use super::DdtScheme;
 ///   pressure, density rate, saved density, weight (`5 x 8`), id and group (`2 x 4`): 216 B in
 ///   3D, 160 B in 2D (a fluid particle's `5 V + 4 x 8 + 4 + 1` is less);
 /// - what the solver keeps beside each fluid particle: the diffusion gradient, the shift's
-///   `delta r` and `delta v`, the sort scratch vector (`4 V`), the shifted density, the shift's
-///   density and the scratch real (`3 x 8`), scratch index, order and flag (`4 + 4 + 1`): 129 B in
-///   3D, 97 B in 2D (all counted, whether the scheme uses them or not);
+///   `delta r` and `delta v` (`3 V`), the shifted density and the shift's density (`2 x 8`),
+///   the sort's scratch index, order and flag (`4 + 4 + 1`): 97 B in 3D, 73 B in 2D (all
+///   counted, whether the scheme uses them or not; the sort's second vector and real buffers are
+///   the accelerations and density rates, which hold nothing then);
 /// - the cell grid's cell and order per particle (`2 x 4`);
-/// - the case's built particles, kept beside the solver's: position and velocity as `[f64; 3]`,
-///   density and box (`2 x 24 + 2 x 8`): 64 B.
+/// - the output frame's kernel-sum density (8).
 ///
-/// These sum to 417 B in 3D and 329 B in 2D. The whole state measured in 3D is about 627 B per
-/// particle: the 210 B more are the build's transients (each wall particle's ghost candidates,
-/// the overlap checks' cell hash), the output snapshot's copy and allocator slack, and are added
-/// in both dimensions ([`STATE_OVERHEAD`]).
+/// These sum to 329 B in 3D and 249 B in 2D. The case's built particles are not counted: the run
+/// takes them out of the case as it builds the solver, and writes its output frames from the
+/// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 231 B a
+/// particle at 2.9 million particles, 290 B at 275 000, where the process's own 10 MB (program
+/// and threads) are 37 B a particle.
 pub fn state_bytes(dim: usize) -> f64 {
     let v = 8.0 * dim as f64;
     let particle = 7.0 * v + 5.0 * 8.0 + 2.0 * 4.0;
-    let beside = 4.0 * v + 3.0 * 8.0 + 9.0;
+    let beside = 3.0 * v + 2.0 * 8.0 + 9.0;
     let grid = 8.0;
-    let built = 2.0 * 24.0 + 2.0 * 8.0;
-    particle + beside + grid + built + STATE_OVERHEAD
+    let frame = 8.0;
+    particle + beside + grid + frame
 }
-
-/// The measured 3D state (627 B per particle) less the arrays [`state_bytes`] counts (417 B).
-pub const STATE_OVERHEAD: f64 = 210.0;
 
 /// Bytes per particle of the neighbour list Antuono and Green keep
 /// (`sph-solver/src/neighbour_list.rs`): `stride` entries of a `u32` index, the stride
@@ -101,12 +99,11 @@ pub fn format_count(n: f64) -> String {
 mod tests {
     use super::*;
 
-    /// The parts of the documentation: 417 B of arrays plus 210 B in 3D (the measured 627 B),
-    /// 329 + 210 in 2D.
+    /// The parts of the documentation: 216 + 97 + 8 + 8 B in 3D, 160 + 73 + 8 + 8 in 2D.
     #[test]
     fn state_bytes_are_the_documented_sums() {
-        assert_eq!(state_bytes(3), 627.0);
-        assert_eq!(state_bytes(2), 539.0);
+        assert_eq!(state_bytes(3), 329.0);
+        assert_eq!(state_bytes(2), 249.0);
     }
 
     /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B), and
@@ -123,15 +120,15 @@ mod tests {
         );
     }
 
-    /// Five million 3D Antuono particles need about 8.5 GB (627 B + 1064 B each): refused with
-    /// 8 GB available, accepted with 16 GB, unchecked when the memory is unknown.
+    /// Five million 3D Antuono particles need about 7 GB (329 B + 1064 B each): refused with
+    /// 6 GB available, accepted with 8 GB, unchecked when the memory is unknown.
     #[test]
     fn shortfall_compares_with_the_available_memory() {
         let bytes = estimated_bytes(5e6, 3, DdtScheme::Antuono, 2.0 * 3f64.sqrt());
-        assert_eq!(bytes, 5e6 * (627.0 + 1064.0));
-        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.5 GB do not fit in 8");
-        assert!(why.contains("8.45") && why.contains("8.000 GB"), "{why}");
-        assert_eq!(memory_shortfall(bytes, Some(16_000_000_000)), None);
+        assert_eq!(bytes, 5e6 * (329.0 + 1064.0));
+        let why = memory_shortfall(bytes, Some(6_000_000_000)).expect("7 GB do not fit in 6");
+        assert!(why.contains("6.965 GB") && why.contains("6.000 GB"), "{why}");
+        assert_eq!(memory_shortfall(bytes, Some(8_000_000_000)), None);
         assert_eq!(memory_shortfall(bytes, None), None);
     }
 }
