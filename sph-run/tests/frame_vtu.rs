@@ -1,7 +1,7 @@
 //! An output file streamed from the solver's arrays ([`sph_solver::Simulation::frame`]) is byte
 //! for byte the file rendered from a copy of the state ([`sph_solver::Simulation::snapshot`]),
 //! in both encodings, in 2D and 3D, with walls (DBC and mDBC) and without; and the globals' kernel
-//! sum ratio is the snapshot's.
+//! sum ratio is the snapshot's; and the first time step's estimate leaves the state as built.
 
 use sph_run::output::render_vtu;
 use sph_solver::case::VtuEncoding;
@@ -60,6 +60,31 @@ fn a_streamed_frame_is_the_snapshot_byte_for_byte() {
             let ratio = frame.kernel_sum_ratio();
             assert!(ratio.is_some());
             assert_eq!(ratio, snap.kernel_sum_ratio(), "{dim}D {boundary}");
+        }
+    }
+}
+
+/// `sph run` checks the first time step on the solver it then runs, so the estimate (a force
+/// evaluation, in which mDBC extrapolates the walls' densities and velocities from the fluid)
+/// must leave the state as built: the first frame is that of a fresh build.
+#[test]
+fn the_first_step_estimate_leaves_the_state_as_built() {
+    for dim in [2, 3] {
+        for boundary in ["Dbc", "Mdbc()", "Mdbc(velocity: NoSlip)"] {
+            let setup = parse_case(&case(dim, boundary, true), "frame.ron", "frame").unwrap();
+            let mut sim = build_simulation(&setup).unwrap();
+            let built = sim.snapshot();
+            let dt = sim.estimate_time_step();
+            assert!(dt > 0.0);
+            assert!(
+                sim.snapshot() == built,
+                "{dim}D {boundary}: the estimate changed the state"
+            );
+            let mut fresh = build_simulation(&setup).unwrap();
+            for _ in 0..5 {
+                assert_eq!(sim.step().unwrap(), fresh.step().unwrap(), "{dim}D {boundary}");
+            }
+            assert!(sim.snapshot() == fresh.snapshot(), "{dim}D {boundary}");
         }
     }
 }

@@ -52,9 +52,17 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
     }
 
     /// The step the next call to [`Solver::step`] would start from, estimated by a force
-    /// evaluation at the current state (for `sph check`).
+    /// evaluation at the current state (for `sph check`, and the check before `sph run`); the
+    /// state is left as it was.
     pub fn estimate_time_step(&mut self) -> f64 {
+        // the evaluation sets the walls' fields (mDBC extrapolates their densities and velocities
+        // from the fluid); they are put back, so the state stays the one built, and a run that
+        // follows (`sph run` checks on the solver it runs) writes the same first frame
+        let w = &self.core.walls;
+        let kept = (w.rho.clone(), w.vel.clone(), w.weight.clone(), w.press.clone());
         let s = self.terms.evaluate(&mut self.core);
+        let w = &mut self.core.walls;
+        (w.rho, w.vel, w.weight, w.press) = kept;
         self.core.time_step(&s).to_f64()
     }
 }
