@@ -96,8 +96,8 @@ fn layout(solver: &[u8]) -> Layout {
     assert_eq!(&solver[..8], b"SPHSTATE");
     assert_eq!(
         u32::from_le_bytes(solver[8..12].try_into().unwrap()),
-        2,
-        "format version 2"
+        3,
+        "format version 3"
     );
     // the combination's description, then the four constants
     let time = 12 + 8 + u64_at(12) + 8 + 4 * 8;

@@ -372,7 +372,8 @@ fn walls_from<V: Vector<Real = f64>>(
 ) -> WallParticles<V> {
     let n = pos.len();
     let mut w = WallParticles::new(vectors(pos), vec![s.case().rho0; n], n_fluid as u32);
-    if normal.len() == n {
+    // the ghost vectors are mDBC's alone (the case computes them for every wall)
+    if normal.len() == n && matches!(s.case().boundary, BoundaryKind::Mdbc { .. }) {
         w.set_normals(vectors(normal));
     }
     if group.len() == n {

@@ -64,6 +64,11 @@ impl<V: Vector> FluidParticles<V> {
 }
 
 /// The wall particles, sorted by cell (once for fixed walls, at every move for moving ones).
+///
+/// The arrays that only some scenes use are empty in the others, so a particle does not carry
+/// them (120 B a wall particle in 3D): the ghost vectors `normal`, with mDBC only
+/// ([`WallParticles::set_normals`]); `wall_vel` and `wall_acc`, with mDBC or moving walls;
+/// `pos0`, and `normal0` with mDBC, with moving walls only ([`WallParticles::enable_motion`]).
 #[derive(Clone, Debug, Default)]
 pub struct WallParticles<V: Vector> {
     /// Positions.
@@ -80,17 +85,18 @@ pub struct WallParticles<V: Vector> {
     pub rho_saved: Vec<V::Real>,
     /// Stable identifiers, numbered after the fluid's.
     pub id: Vec<u32>,
-    /// Vector to each particle's mDBC ghost node (zero where there is none).
+    /// Vector to each particle's mDBC ghost node (zero where there is none); empty without mDBC.
     pub normal: Vec<V>,
-    /// The walls' own (prescribed) velocity; zero for fixed walls.
+    /// The walls' own (prescribed) velocity; zero for fixed walls; empty for fixed DBC walls.
     pub wall_vel: Vec<V>,
-    /// Positions as built (`t = 0` of the motion laws).
+    /// Positions as built (`t = 0` of the motion laws); empty for fixed walls.
     pub pos0: Vec<V>,
-    /// Ghost vectors as built.
+    /// Ghost vectors as built; empty for fixed walls and without mDBC.
     pub normal0: Vec<V>,
     /// The wall group of each particle (index into the case's wall groups).
     pub group: Vec<u32>,
-    /// The walls' own (prescribed) acceleration; zero for fixed walls (mDBC's pressure cloning).
+    /// The walls' own (prescribed) acceleration; zero for fixed walls (mDBC's pressure cloning);
+    /// empty for fixed DBC walls.
     pub wall_acc: Vec<V>,
     /// Each particle's weight in the fluid equations (mass `weight m`): 1, or 0 where the later
     /// mDBC variant switched it off. Set by the wall model before every force evaluation.
@@ -98,31 +104,56 @@ pub struct WallParticles<V: Vector> {
 }
 
 impl<V: Vector> WallParticles<V> {
-    /// Wall particles at rest with density `rho`; ids start at `first_id`.
+    /// Wall particles at rest with density `rho`; ids start at `first_id`; without ghost vectors
+    /// or motion.
     pub fn new(pos: Vec<V>, rho: Vec<V::Real>, first_id: u32) -> Self {
         let n = pos.len();
         Self {
             vel: vec![V::ZERO; n],
-            normal: vec![V::ZERO; n],
-            wall_vel: vec![V::ZERO; n],
+            normal: Vec::new(),
+            wall_vel: Vec::new(),
             press: vec![Default::default(); n],
             drho: vec![Default::default(); n],
             rho_saved: rho.clone(),
             id: (first_id..first_id + n as u32).collect(),
-            pos0: pos.clone(),
-            normal0: vec![V::ZERO; n],
+            pos0: Vec::new(),
+            normal0: Vec::new(),
             group: vec![0; n],
-            wall_acc: vec![V::ZERO; n],
+            wall_acc: Vec::new(),
             weight: vec![V::Real::ONE; n],
             pos,
             rho,
         }
     }
 
-    /// Sets the ghost vectors (as built and current).
+    /// Sets the mDBC ghost vectors, with the walls' own velocity and acceleration that mDBC reads
+    /// (zero until the walls move).
     pub fn set_normals(&mut self, normal: Vec<V>) {
-        self.normal0.clone_from(&normal);
+        let n = self.len();
         self.normal = normal;
+        if self.wall_vel.is_empty() {
+            self.wall_vel = vec![V::ZERO; n];
+            self.wall_acc = vec![V::ZERO; n];
+        }
+        if !self.pos0.is_empty() {
+            self.normal0.clone_from(&self.normal);
+        }
+    }
+
+    /// Keeps the positions (and ghost vectors) as they are now as the built ones the motion laws
+    /// start from, and gives the walls their own velocity and acceleration (zero until placed).
+    /// Does nothing when they are set already.
+    pub fn enable_motion(&mut self) {
+        if !self.pos0.is_empty() || self.is_empty() {
+            return;
+        }
+        let n = self.len();
+        self.pos0.clone_from(&self.pos);
+        self.normal0.clone_from(&self.normal);
+        if self.wall_vel.is_empty() {
+            self.wall_vel = vec![V::ZERO; n];
+            self.wall_acc = vec![V::ZERO; n];
+        }
     }
 
     /// Number of wall particles.

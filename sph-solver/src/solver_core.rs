@@ -197,16 +197,23 @@ impl<V: Vector> Core<V> {
         let order = &sc.order;
         permute(order, &mut w.pos, &mut sc.vec);
         permute(order, &mut w.vel, &mut sc.vec);
-        permute(order, &mut w.normal, &mut sc.vec);
-        permute(order, &mut w.wall_vel, &mut sc.vec);
         permute(order, &mut w.rho, &mut sc.real);
         permute(order, &mut w.rho_saved, &mut sc.real);
         permute(order, &mut w.id, &mut sc.index);
-        permute(order, &mut w.pos0, &mut sc.vec);
-        permute(order, &mut w.normal0, &mut sc.vec);
         permute(order, &mut w.group, &mut sc.index);
-        permute(order, &mut w.wall_acc, &mut sc.vec);
         permute(order, &mut w.weight, &mut sc.real);
+        // the arrays a scene does not use are empty (`WallParticles`)
+        for v in [
+            &mut w.normal,
+            &mut w.wall_vel,
+            &mut w.pos0,
+            &mut w.normal0,
+            &mut w.wall_acc,
+        ] {
+            if !v.is_empty() {
+                permute(order, v, &mut sc.vec);
+            }
+        }
         Ok(())
     }
 

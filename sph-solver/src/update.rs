@@ -188,17 +188,16 @@ pub(crate) fn place_walls<V: Vector>(
     eps: f64,
     motions: &[Option<WallMotion>],
 ) {
-    let (pos0, normal0, group) = (&w.pos0, &w.normal0, &w.group);
+    let (pos0, group) = (&w.pos0, &w.group);
     let (lo, hi) = around;
     w.pos
         .par_iter_mut()
         .zip(w.vel.par_iter_mut())
         .zip(w.wall_vel.par_iter_mut())
-        .zip(w.normal.par_iter_mut())
         .zip(w.wall_acc.par_iter_mut())
         .enumerate()
         .with_min_len(MIN_CHUNK)
-        .for_each(|(k, ((((x, v), v_wall), n), acc))| {
+        .for_each(|(k, (((x, v), v_wall), acc))| {
             let g = group[k] as usize;
             if motions[g].is_none() {
                 return;
@@ -210,10 +209,21 @@ pub(crate) fn place_walls<V: Vector>(
             *x = V::from_f64_slice(&at);
             *v = vel;
             *v_wall = vel;
-            *n = V::from_f64_slice(&pose.rotate(normal0[k].to_xyz()));
             let v_lo = lo[g].velocity_at(lo[g].apply(x0));
             let v_hi = hi[g].velocity_at(hi[g].apply(x0));
             *acc = V::from_f64_slice(&[0, 1, 2].map(|i| (v_hi[i] - v_lo[i]) / (2.0 * eps)));
+        });
+    // mDBC's ghost vectors turn with their walls (empty without mDBC)
+    let normal0 = &w.normal0;
+    w.normal
+        .par_iter_mut()
+        .enumerate()
+        .with_min_len(MIN_CHUNK)
+        .for_each(|(k, n)| {
+            let g = group[k] as usize;
+            if motions[g].is_some() {
+                *n = V::from_f64_slice(&poses[g].rotate(normal0[k].to_xyz()));
+            }
         });
 }
 
@@ -245,6 +255,7 @@ mod tests {
         };
         let x0 = vec![DVec3::new(0.9, 0.0, 0.4), DVec3::new(-0.5, 0.0, 0.2)];
         let mut w = WallParticles::new(x0, vec![1000.0; 2], 0);
+        w.enable_motion();
         let motions = vec![Some(motion.clone())];
         let (now, lo, hi) = ([motion.pose(t)], [motion.pose(t - eps)], [motion.pose(t + eps)]);
         place_walls(&mut w, &now, (&lo, &hi), eps, &motions);

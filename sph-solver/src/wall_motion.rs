@@ -34,6 +34,7 @@ impl<V: Vector> Core<V> {
             Vec::with_capacity(self.motions.len()),
         );
         if self.walls_move {
+            self.walls.enable_motion();
             let (lo, hi) = (self.params.domain_min, self.params.domain_max);
             self.wall_grid.reserve(lo, hi, self.walls.len());
             self.move_walls(self.time)?;

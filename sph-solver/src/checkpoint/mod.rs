@@ -25,7 +25,8 @@ mod tests;
 mod validate;
 
 const MAGIC: &[u8; 8] = b"SPHSTATE";
-const VERSION: u32 = 2;
+/// 3: the wall arrays a scene does not use are saved empty (`WallParticles`).
+const VERSION: u32 = 3;
 
 /// Why a checkpoint cannot be restored.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -120,7 +121,7 @@ impl<V: Vector<Real = f64>> Core<V> {
                 expected: format!("{constants:?}"),
             });
         }
-        let saved = Saved::read(&mut r, self.fluid.len(), self.walls.len())?;
+        let saved = Saved::read(&mut r, self.fluid.len(), &self.walls)?;
         if !r.at_end() {
             return Err(CheckpointError::Corrupt("trailing bytes"));
         }

@@ -4,6 +4,7 @@
 
 use super::codec::{Reader, Writer};
 use super::CheckpointError;
+use crate::particles::WallParticles;
 use crate::solver_core::Core;
 use sph_kernels::Vector;
 
@@ -58,9 +59,16 @@ const FLUID: &str = "the number of fluid particles";
 const WALLS: &str = "the number of wall particles";
 
 impl<V: Vector<Real = f64>> Saved<V> {
-    /// Reads the state from `r` for a solver of `n_fluid` fluid and `n_wall` wall particles (an
-    /// array of another length is a [`CheckpointError::Mismatch`]).
-    pub fn read(r: &mut Reader<'_>, n_fluid: usize, n_wall: usize) -> Result<Self, CheckpointError> {
+    /// Reads the state from `r` for a solver of `n_fluid` fluid particles and the wall particles
+    /// `walls` (each array of the walls' length, or empty where the solver's is: the arrays a
+    /// scene does not use, see [`WallParticles`]); an array of another length is a
+    /// [`CheckpointError::Mismatch`].
+    pub fn read(
+        r: &mut Reader<'_>,
+        n_fluid: usize,
+        walls: &WallParticles<V>,
+    ) -> Result<Self, CheckpointError> {
+        let n_wall = walls.len();
         Ok(Self {
             time: r.f64()?,
             step: r.u64()?,
@@ -86,12 +94,12 @@ impl<V: Vector<Real = f64>> Saved<V> {
                 rho: r.reals(n_wall, WALLS)?,
                 rho_saved: r.reals(n_wall, WALLS)?,
                 id: r.u32s(n_wall, WALLS)?,
-                normal: r.vectors(n_wall, WALLS)?,
-                wall_vel: r.vectors(n_wall, WALLS)?,
-                pos0: r.vectors(n_wall, WALLS)?,
-                normal0: r.vectors(n_wall, WALLS)?,
+                normal: r.vectors(walls.normal.len(), WALLS)?,
+                wall_vel: r.vectors(walls.wall_vel.len(), WALLS)?,
+                pos0: r.vectors(walls.pos0.len(), WALLS)?,
+                normal0: r.vectors(walls.normal0.len(), WALLS)?,
                 group: r.u32s(n_wall, WALLS)?,
-                wall_acc: r.vectors(n_wall, WALLS)?,
+                wall_acc: r.vectors(walls.wall_acc.len(), WALLS)?,
             },
         })
     }

@@ -34,8 +34,18 @@ fn setup() -> Setup {
     parse_case(CASE, "tiny.ron", "tiny").expect("the test case parses")
 }
 
-/// The solver of the case at `t = 0`, its walls moving as the case says.
+/// The solver of the case at `t = 0`, its walls moving as the case says. Its walls carry the
+/// case's ghost vectors, as an mDBC solver's do (DBC leaves them out, `WallParticles`), so that
+/// every wall array is saved, checked and forged here.
 fn fresh(s: &Setup) -> Tiny {
+    let mut walls = walls_of(s);
+    walls.set_normals(
+        s.particles()
+            .wall_normal
+            .iter()
+            .map(|x| DVec2::new(x[0], x[1]))
+            .collect(),
+    );
     let mut solver = Tiny::new(
         params_of(s),
         NoDiffusion,
@@ -46,7 +56,7 @@ fn fresh(s: &Setup) -> Tiny {
         },
         DVec2::new(0.0, -9.81),
         fluid_of(s),
-        walls_of(s),
+        walls,
     )
     .expect("the solver builds");
     solver
