@@ -12,6 +12,7 @@ mod signals;
 mod threads;
 
 use clap::{Parser, Subcommand};
+use command::bench::BenchArgs;
 use command::check::CheckArgs;
 use command::plot::PlotArgs;
 use command::run::RunArgs;
@@ -61,6 +62,10 @@ enum Command {
     /// first-harmonic height and mean level, each gauge pair's incident height and reflection
     /// coefficient (Goda & Suzuki), the period at 6 m; markdown tables on stdout.
     Waves(WavesArgs),
+    /// Time the 2D dam break and a 3D dam break of a million fluid particles as `sph run` runs
+    /// them, in turn with a baseline binary (--baseline): fluid particle-steps per second, peak
+    /// bytes per particle and the ratio, as markdown (docs/performance.md).
+    Bench(BenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -72,5 +77,6 @@ fn main() -> ExitCode {
         Command::Validate(args) => command::validate::validate(args),
         Command::Tradeoff(args) => command::tradeoff::tradeoff(args),
         Command::Waves(args) => command::waves::waves(args),
+        Command::Bench(args) => command::bench::bench(args),
     }
 }

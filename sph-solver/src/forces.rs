@@ -14,7 +14,7 @@
 //! fewer (the pre-pass on the kernel and the scheme, wall continuity on the kernel) are free
 //! functions generic over just those, so they are compiled once per such combination.
 
-use crate::neighbour_list::{initial_stride, NeighbourList};
+use crate::neighbour_list::{initial_stride, keeps_list, NeighbourList};
 use crate::pair::{Centre, Neighbour, PairSums, PairTerms};
 use crate::pair_block::{Isa, NeighbourSource, PairBlock};
 use crate::particles::{FluidParticles, WallParticles};
@@ -217,8 +217,8 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 // the diffusion of fluid pairs is computed for every pair and dropped at the end
                 // where the near-wall policy switches the term off: cheaper than a branch per pair
                 let ddt_on = D::ACTIVE && !(sums.wall_pairs > 0 && near_wall == NearWall::SwitchOff);
-                // the pre-pass's list holds this query's pairs and order
-                let sums = if D::NEEDS_PREPASS {
+                // the pre-pass's list holds this query's pairs and order (2D)
+                let sums = if D::NEEDS_PREPASS && keeps_list(V::DIM) {
                     let s = neighbours.neighbours(a).iter().fold(sums, |s, &b| {
                         let r_ab = fgrid.displacement(xa, pos[b as usize]);
                         if block.offer(b as usize, r_ab, r_ab.length_squared(), true) {
@@ -413,9 +413,9 @@ fn diffused_densities<V: Vector, D: DensityDiffusion<V>>(
 
 /// The diffusion pre-pass (renormalised density gradients, docs/theory.md section 6) over the
 /// fluid neighbours of every active fluid particle, through the same pair geometry as the force
-/// loop. It records each particle's fluid neighbours for the force loop
+/// loop. In 2D it records each particle's fluid neighbours for the force loop
 /// (`neighbour_list.rs`), and runs again with a larger stride where a particle had more than
-/// the list held.
+/// the list held; in 3D it records none (`keeps_list`).
 fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     gradient: &mut Vec<D::Gradient>,
     list: &mut NeighbourList,
@@ -425,8 +425,15 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
 ) {
     let fluid = &core.fluid;
     let n = fluid.n_active;
-    let (fgrid, eos, m, ddt) = (&core.fluid_grid, core.eos, core.params.mass, pt.ddt);
     gradient.resize(fluid.len(), Default::default());
+    if !keeps_list(V::DIM) {
+        gradient[..n]
+            .par_iter_mut()
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(a, g)| *g = prepass_gradient(a, core, pt, inputs, |_, _| {}).0);
+        return;
+    }
     let support_over_dp = (pt.kernel.support() / core.params.dp).to_f64();
     list.prepare(n, initial_stride(V::DIM, support_over_dp));
     loop {
@@ -436,28 +443,8 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
             .enumerate()
             .with_min_len(MIN_CHUNK)
             .map(|(a, (g, mut slot))| {
-                let rho_a = fluid.rho[a];
-                let rho_ddt_a = inputs.rho(a, rho_a);
-                let init = (D::Accumulator::default(), 0usize);
-                let (acc, seen) = fgrid.fold_neighbors(
-                    fluid.pos[a],
-                    &fluid.pos[..n],
-                    init,
-                    |(mut acc, k), b, r_ab, r2| {
-                        if b == a {
-                            return (acc, k);
-                        }
-                        slot.record(k, b);
-                        let rho_b = fluid.rho[b];
-                        let rho_ddt_b = inputs.rho(b, rho_b);
-                        let geometry = pt.geometry(r_ab, r2);
-                        let pair =
-                            pt.ddt_pair(&geometry, rho_ddt_a, eos.sound_speed(rho_a), rho_ddt_b, rho_b);
-                        ddt.prepass_pair(&mut acc, &pair, m / rho_b);
-                        (acc, k + 1)
-                    },
-                );
-                *g = ddt.prepass_finish(acc);
+                let (grad, seen) = prepass_gradient(a, core, pt, inputs, |k, b| slot.record(k, b));
+                *g = grad;
                 slot.finish(seen)
             })
             .max()
@@ -467,6 +454,42 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
         }
         list.grow(n, most);
     }
+}
+
+/// Particle `a`'s pre-pass gradient and its number of fluid neighbours, calling `seen(k, b)` for
+/// its `k`-th neighbour `b` (the pre-pass's record of the list, or nothing).
+#[inline(always)]
+fn prepass_gradient<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
+    a: usize,
+    core: &Core<V>,
+    pt: &PairTerms<V, K, D, Inviscid>,
+    inputs: &DdtInputs<'_, V, D>,
+    mut seen: impl FnMut(usize, usize),
+) -> (D::Gradient, usize) {
+    let fluid = &core.fluid;
+    let n = fluid.n_active;
+    let (eos, m, ddt) = (core.eos, core.params.mass, pt.ddt);
+    let rho_a = fluid.rho[a];
+    let rho_ddt_a = inputs.rho(a, rho_a);
+    let init = (D::Accumulator::default(), 0usize);
+    let (acc, count) = core.fluid_grid.fold_neighbors(
+        fluid.pos[a],
+        &fluid.pos[..n],
+        init,
+        |(mut acc, k), b, r_ab, r2| {
+            if b == a {
+                return (acc, k);
+            }
+            seen(k, b);
+            let rho_b = fluid.rho[b];
+            let rho_ddt_b = inputs.rho(b, rho_b);
+            let geometry = pt.geometry(r_ab, r2);
+            let pair = pt.ddt_pair(&geometry, rho_ddt_a, eos.sound_speed(rho_a), rho_ddt_b, rho_b);
+            ddt.prepass_pair(&mut acc, &pair, m / rho_b);
+            (acc, k + 1)
+        },
+    );
+    (ddt.prepass_finish(acc), count)
 }
 
 /// DBC's wall continuity, `drho_k/dt = sum_b m_b (v_k - v_b) . grad_k W_kb` over the active

@@ -15,6 +15,11 @@
 //! count, the stride grows to it with the same margin and the pre-pass runs again. Growing
 //! allocates, once per new maximum; the buffers are otherwise reused, so a step allocates
 //! nothing.
+//!
+//! The list is kept in 2D only ([`KEEPS_LIST`]): there it is 42 entries, 168 B a particle at
+//! `h = sqrt(2) dp`; in 3D it would be 266 entries, 1.06 KB a particle at `h = sqrt(3) dp`, five
+//! times the rest of the state, so in 3D the force loop searches the grid again, with the same
+//! pairs in the same order.
 
 /// The neighbour slots of the active fluid (see the module).
 #[derive(Debug, Default)]
@@ -102,6 +107,12 @@ impl NeighbourList {
         let start = a * self.stride;
         &self.entries[start..start + self.count[a] as usize]
     }
+}
+
+/// Whether the schemes with a pre-pass keep its neighbour list in `dim` dimensions (see the
+/// module): in 2D only.
+pub(crate) const fn keeps_list(dim: usize) -> bool {
+    dim == 2
 }
 
 /// The stride to start from: the lattice sites (spacing `dp`) within the support radius

@@ -1,5 +1,6 @@
 //! The subcommands of `sph`, one module each: its arguments and what it does.
 
+pub mod bench;
 pub mod check;
 pub mod plot;
 pub mod run;

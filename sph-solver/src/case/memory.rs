@@ -19,9 +19,11 @@ use super::DdtScheme;
 ///
 /// These sum to 329 B in 3D and 249 B in 2D. The case's built particles are not counted: the run
 /// takes them out of the case as it builds the solver, and writes its output frames from the
-/// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 231 B a
-/// particle at 2.9 million particles, 290 B at 275 000, where the process's own 10 MB (program
-/// and threads) are 37 B a particle.
+/// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 190 B a
+/// particle at 2.9 million particles with DBC, 212 B with mDBC, 206 B at 275 000 with DBC, where
+/// the process's own 10 MB (program and threads) are 37 B a particle; a wall particle carries
+/// the ghost vectors and the walls' own motion only with mDBC or moving walls, so the count
+/// above is the largest.
 pub fn state_bytes(dim: usize) -> f64 {
     let v = 8.0 * dim as f64;
     let particle = 7.0 * v + 5.0 * 8.0 + 2.0 * 4.0;
@@ -31,13 +33,14 @@ pub fn state_bytes(dim: usize) -> f64 {
     particle + beside + grid + frame
 }
 
-/// Bytes per particle of the neighbour list Antuono and Green keep
+/// Bytes per particle of the neighbour list Antuono and Green keep in 2D
 /// (`sph-solver/src/neighbour_list.rs`): `stride` entries of a `u32` index, the stride
 /// `ceil(1.5 x the lattice sites within 2h) + 4` where the fluid is not compressed
-/// (docs/performance.md: 168 B per particle in 2D at `h = sqrt(2) dp`, 1.06 KB in 3D at
-/// `h = sqrt(3) dp`); zero for the schemes without it. A compressed region grows it later.
+/// (docs/performance.md: 168 B per particle at `h = sqrt(2) dp`); zero in 3D, where the force
+/// loop searches again instead (the list would be 1.06 KB a particle at `h = sqrt(3) dp`), and
+/// for the schemes without it. A compressed region grows it later.
 pub fn neighbour_list_bytes(dim: usize, scheme: DdtScheme, support_over_dp: f64) -> f64 {
-    if !matches!(scheme, DdtScheme::Antuono | DdtScheme::Green) {
+    if !matches!(scheme, DdtScheme::Antuono | DdtScheme::Green) || !crate::neighbour_list::keeps_list(dim) {
         return 0.0;
     }
     let entry = std::mem::size_of::<u32>();
@@ -106,29 +109,30 @@ mod tests {
         assert_eq!(state_bytes(2), 249.0);
     }
 
-    /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B), and
-    /// 266 entries of 4 B in 3D at h = sqrt(3) dp (1.06 KB); none for Fourtakas.
+    /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B); none in
+    /// 3D (the list is not kept there) and none for Fourtakas.
     #[test]
     fn neighbour_list_matches_the_measured_figures() {
         let two = neighbour_list_bytes(2, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
         assert_eq!(two, 42.0 * 4.0);
+        assert_eq!(neighbour_list_bytes(2, DdtScheme::Green, 2.0 * 2f64.sqrt()), two);
         let three = neighbour_list_bytes(3, DdtScheme::Green, 2.0 * 3f64.sqrt());
-        assert_eq!(three, 266.0 * 4.0);
+        assert_eq!(three, 0.0);
         assert_eq!(
-            neighbour_list_bytes(3, DdtScheme::Fourtakas, 2.0 * 3f64.sqrt()),
+            neighbour_list_bytes(2, DdtScheme::Fourtakas, 2.0 * 2f64.sqrt()),
             0.0
         );
     }
 
-    /// Five million 3D Antuono particles need about 7 GB (329 B + 1064 B each): refused with
-    /// 6 GB available, accepted with 8 GB, unchecked when the memory is unknown.
+    /// Twenty million 2D Antuono particles need about 8.3 GB (249 B + 168 B each): refused with
+    /// 8 GB available, accepted with 9 GB, unchecked when the memory is unknown.
     #[test]
     fn shortfall_compares_with_the_available_memory() {
-        let bytes = estimated_bytes(5e6, 3, DdtScheme::Antuono, 2.0 * 3f64.sqrt());
-        assert_eq!(bytes, 5e6 * (329.0 + 1064.0));
-        let why = memory_shortfall(bytes, Some(6_000_000_000)).expect("7 GB do not fit in 6");
-        assert!(why.contains("6.965 GB") && why.contains("6.000 GB"), "{why}");
-        assert_eq!(memory_shortfall(bytes, Some(8_000_000_000)), None);
+        let bytes = estimated_bytes(2e7, 2, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
+        assert_eq!(bytes, 2e7 * (249.0 + 168.0));
+        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.3 GB do not fit in 8");
+        assert!(why.contains("8.340 GB") && why.contains("8.000 GB"), "{why}");
+        assert_eq!(memory_shortfall(bytes, Some(9_000_000_000)), None);
         assert_eq!(memory_shortfall(bytes, None), None);
     }
 }
