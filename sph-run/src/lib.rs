@@ -53,4 +53,4 @@ pub mod schedule;
 
 pub use check::{check, check_built, check_run, CheckError, CheckReport};
 pub use progress::Progress;
-pub use runner::{run, run_built, run_simulation, RunError, RunOptions, RunSummary};
+pub use runner::{run, run_simulation, RunError, RunOptions, RunSummary};

@@ -127,15 +127,6 @@ pub fn run(mut setup: Setup, opts: &RunOptions) -> Result<RunSummary, RunError> 
     run_simulation(sim.as_mut(), &setup, opts)
 }
 
-/// [`run`] of a simulation already built from `setup` (and checked: [`crate::check_built`]).
-pub fn run_built(
-    setup: &Setup,
-    mut sim: Box<dyn Simulation>,
-    opts: &RunOptions,
-) -> Result<RunSummary, RunError> {
-    run_simulation(sim.as_mut(), setup, opts)
-}
-
 /// Continues a run from `checkpoint` (read from `opts.out_dir`, of the same case: see
 /// [`crate::resume::prepare`]) to the case's end time, appending to the outputs already there.
 ///

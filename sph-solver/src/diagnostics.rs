@@ -1,5 +1,6 @@
 //! Global quantities and snapshots of the state, for output.
 
+use crate::frame::{Frame, LiveFrame};
 use crate::solver_core::Core;
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
 
@@ -66,19 +67,7 @@ impl Snapshot {
     /// particles pack closer than their densities say (the pressure too low for the packing,
     /// a column that settles); a fall, the reverse.
     pub fn kernel_sum_ratio(&self) -> Option<f64> {
-        let mut r: Vec<f64> = self
-            .kind
-            .iter()
-            .zip(self.kernel_sum.iter().zip(&self.rho))
-            .filter(|(k, _)| **k == KIND_FLUID)
-            .map(|(_, (s, rho))| s / rho)
-            .collect();
-        if r.is_empty() {
-            return None;
-        }
-        let mid = r.len() / 2;
-        let (_, m, _) = r.select_nth_unstable_by(mid, f64::total_cmp);
-        Some(*m)
+        Frame::kernel_sum_ratio(self)
     }
 }
 
@@ -112,36 +101,11 @@ impl<V: Vector> Core<V> {
     }
 
     /// The current state, with pressures from the equation of state and kernel-sum densities
-    /// with `kernel`.
+    /// with `kernel`: a copy of the frame that output writes ([`Simulation::frame`](crate::Simulation::frame)).
     pub fn snapshot<K: Kernel>(&self, kernel: &KernelFn<K, V>) -> Snapshot {
-        let f = &self.fluid;
-        let w = &self.walls;
-        let n = f.n_active;
-        let mut s = Snapshot {
-            time: self.time,
-            ..Default::default()
-        };
-        let total = n + self.wall_pos().len();
-        s.pos.reserve(total);
-        for a in 0..n {
-            s.pos.push(f.pos[a].to_xyz());
-            s.vel.push(f.vel[a].to_xyz());
-            s.rho.push(f.rho[a].to_f64());
-            s.press.push(self.eos.pressure(f.rho[a]).to_f64());
-            s.kind.push(KIND_FLUID);
-            s.id.push(f.id[a]);
-        }
-        s.kernel_sum = self.kernel_sum_densities(kernel);
-        if self.wall_traits.present {
-            for k in 0..w.len() {
-                s.pos.push(w.pos[k].to_xyz());
-                s.vel.push(w.vel[k].to_xyz());
-                s.rho.push(w.rho[k].to_f64());
-                s.press.push(self.eos.pressure(w.rho[k]).to_f64());
-                s.kind.push(KIND_WALL);
-                s.id.push(w.id[k]);
-            }
-        }
-        s
+        Snapshot::of(&LiveFrame {
+            core: self,
+            kernel_sum: self.kernel_sum_densities(kernel),
+        })
     }
 }

@@ -48,8 +48,10 @@ pub trait Frame {
     /// Stable ids.
     fn fill_id(&self, start: usize, out: &mut [u32]);
 
-    /// The median over the fluid particles of the kernel-sum density over the density, as
-    /// [`Snapshot::kernel_sum_ratio`] computes it; `None` without fluid or kernel sums.
+    /// The median (the upper middle value for an even count) over the fluid particles of
+    /// `rho~_a / rho_a`, the kernel-sum density over the density the solver integrates
+    /// ([`Core::kernel_sum_densities`]); `None` without fluid or kernel sums. See
+    /// [`Snapshot::kernel_sum_ratio`] for what it shows.
     fn kernel_sum_ratio(&self) -> Option<f64> {
         if !self.has_kernel_sum() {
             return None;
@@ -76,6 +78,31 @@ pub trait Frame {
         let mid = r.len() / 2;
         let (_, m, _) = r.select_nth_unstable_by(mid, f64::total_cmp);
         Some(*m)
+    }
+}
+
+impl Snapshot {
+    /// A copy of every array of `frame`.
+    pub fn of(frame: &dyn Frame) -> Snapshot {
+        let n = frame.len();
+        let mut s = Snapshot {
+            time: frame.time(),
+            pos: vec![[0.0; 3]; n],
+            vel: vec![[0.0; 3]; n],
+            rho: vec![0.0; n],
+            press: vec![0.0; n],
+            kind: vec![0; n],
+            id: vec![0; n],
+            kernel_sum: vec![0.0; if frame.has_kernel_sum() { n } else { 0 }],
+        };
+        frame.fill_vector(FrameVector::Position, 0, &mut s.pos);
+        frame.fill_vector(FrameVector::Velocity, 0, &mut s.vel);
+        frame.fill_scalar(FrameScalar::Density, 0, &mut s.rho);
+        frame.fill_scalar(FrameScalar::Pressure, 0, &mut s.press);
+        frame.fill_scalar(FrameScalar::KernelSum, 0, &mut s.kernel_sum);
+        frame.fill_kind(0, &mut s.kind);
+        frame.fill_id(0, &mut s.id);
+        s
     }
 }
 

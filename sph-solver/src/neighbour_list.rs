@@ -16,7 +16,7 @@
 //! allocates, once per new maximum; the buffers are otherwise reused, so a step allocates
 //! nothing.
 //!
-//! The list is kept in 2D only ([`KEEPS_LIST`]): there it is 42 entries, 168 B a particle at
+//! The list is kept in 2D only ([`keeps_list`]): there it is 42 entries, 168 B a particle at
 //! `h = sqrt(2) dp`; in 3D it would be 266 entries, 1.06 KB a particle at `h = sqrt(3) dp`, five
 //! times the rest of the state, so in 3D the force loop searches the grid again, with the same
 //! pairs in the same order.

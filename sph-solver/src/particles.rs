@@ -129,12 +129,8 @@ impl<V: Vector> WallParticles<V> {
     /// Sets the mDBC ghost vectors, with the walls' own velocity and acceleration that mDBC reads
     /// (zero until the walls move).
     pub fn set_normals(&mut self, normal: Vec<V>) {
-        let n = self.len();
         self.normal = normal;
-        if self.wall_vel.is_empty() {
-            self.wall_vel = vec![V::ZERO; n];
-            self.wall_acc = vec![V::ZERO; n];
-        }
+        self.give_own_motion();
         if !self.pos0.is_empty() {
             self.normal0.clone_from(&self.normal);
         }
@@ -147,12 +143,16 @@ impl<V: Vector> WallParticles<V> {
         if !self.pos0.is_empty() || self.is_empty() {
             return;
         }
-        let n = self.len();
         self.pos0.clone_from(&self.pos);
         self.normal0.clone_from(&self.normal);
+        self.give_own_motion();
+    }
+
+    /// The walls' own velocity and acceleration, zero, where they have none yet.
+    fn give_own_motion(&mut self) {
         if self.wall_vel.is_empty() {
-            self.wall_vel = vec![V::ZERO; n];
-            self.wall_acc = vec![V::ZERO; n];
+            self.wall_vel = vec![V::ZERO; self.len()];
+            self.wall_acc = vec![V::ZERO; self.len()];
         }
     }
 

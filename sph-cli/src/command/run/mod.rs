@@ -81,7 +81,7 @@ pub fn run(args: RunArgs) -> ExitCode {
         Some(dir) => prepare::resume(&args, dir),
         None => prepare::fresh(&args),
     };
-    let (setup, sim, manifest, checkpoint, folder) = match prepared {
+    let (setup, mut sim, manifest, checkpoint, folder) = match prepared {
         Ok(p) => p,
         Err(e) => return fail(&e),
     };
@@ -105,7 +105,7 @@ pub fn run(args: RunArgs) -> ExitCode {
     );
     let result = match checkpoint {
         Some(c) => sph_run::runner::resume_built(&setup, sim, &opts, c),
-        None => sph_run::run_built(&setup, sim, &opts),
+        None => sph_run::run_simulation(sim.as_mut(), &setup, &opts),
     };
     // the folder stays locked until the run's files are all written
     drop(folder);
