@@ -44,7 +44,7 @@ struct GhostSums<V: Vector> {
 #[inline(always)]
 pub fn sample_ghost<V: Vector, K: Kernel, S: FluidSampler<V>>(
     kernel: &KernelFn<K, V>,
-    x_g: V,
+    x_g: V::Position,
     dp: Option<V::Real>,
     fluid: &S,
 ) -> Option<GhostSample<V>> {

@@ -130,9 +130,16 @@ impl<R: Real> PressureClone<R> {
 /// walls that act and sets `v_a^{n+1} = v_a^n + <push>`, `x_a^{n+1} = x_a^n + dt v_a^{n+1}` in the
 /// symplectic corrector.
 #[inline(always)]
-pub fn no_penetration_push<V: Vector>(dp: V::Real, x_a: V, v_a: V, x_k: V, n_k: V, v_wall: V) -> Option<V> {
+pub fn no_penetration_push<V: Vector>(
+    dp: V::Real,
+    x_a: V::Position,
+    v_a: V,
+    x_k: V::Position,
+    n_k: V,
+    v_wall: V,
+) -> Option<V> {
     let n2 = n_k.dot(n_k);
-    let r = x_a - x_k;
+    let r = V::from_position(x_a - x_k);
     let lim = V::Real::from_f64(1.25) * dp;
     if n2 <= V::Real::ZERO || r.dot(r) >= lim * lim {
         return None;
@@ -185,12 +192,12 @@ impl<R: Real> Mdbc<R> {
 #[inline(always)]
 pub fn ghost_interpolation<V: Vector, K: Kernel, S: FluidSampler<V>>(
     kernel: &KernelFn<K, V>,
-    x_k: V,
+    x_k: V::Position,
     n_k: V,
     fluid: &S,
     det_min: V::Real,
 ) -> Option<(V::Real, V, V::Real)> {
-    let s = sample_ghost(kernel, x_k + n_k, None, fluid)?;
+    let s = sample_ghost(kernel, x_k + n_k.to_position(), None, fluid)?;
     Some((extrapolated_density(&s, n_k, det_min), s.velocity, s.kernel_sum))
 }
 
@@ -235,7 +242,8 @@ impl<V: Vector> WallModel<V> for Mdbc<V::Real> {
                 if n_k.dot(n_k) > V::Real::ZERO {
                     // one gather per wall particle, whichever the variant (one inlined copy of
                     // the neighbour loop: two made the closure a call per neighbour)
-                    let sample = sample_ghost(kernel, x_k + n_k, model.clone.map(|pc| pc.dp), fluid);
+                    let x_g = x_k + n_k.to_position();
+                    let sample = sample_ghost(kernel, x_g, model.clone.map(|pc| pc.dp), fluid);
                     match (model.clone, sample) {
                         (None, Some(s)) => {
                             if s.kernel_sum >= model.submerged_min {

@@ -10,8 +10,9 @@ pub trait FluidSampler<V: Vector>: Sync {
     /// within the kernel support of `x`, starting from `init`; returns the last state. The sums
     /// are threaded through by value, not captured by reference, so that a sampler whose query
     /// is not fully inlined (the solver's grid, with its periodic branch) does not force them
-    /// into memory (`sph_neighbors::CellGrid::fold_neighbors`).
-    fn fold_fluid_near<S, F>(&self, x: V, init: S, f: F) -> S
+    /// into memory (`sph_neighbors::CellGrid::fold_neighbors`). `x` is a position (double
+    /// precision, [`Vector::Position`]); the offsets `x - x_b` are in `V`'s precision.
+    fn fold_fluid_near<S, F>(&self, x: V::Position, init: S, f: F) -> S
     where
         S: Copy,
         F: FnMut(S, V, V::Real, V::Real, V::Real, V) -> S;
@@ -21,7 +22,7 @@ pub trait FluidSampler<V: Vector>: Sync {
 #[derive(Debug)]
 pub struct WallView<'a, V: Vector> {
     /// Positions (read only).
-    pub pos: &'a [V],
+    pub pos: &'a [V::Position],
     /// Vectors from each wall particle to its ghost node, `x_g - x_k` (mDBC; zero where the
     /// case builder gave none).
     pub normal: &'a [V],

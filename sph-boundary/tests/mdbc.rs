@@ -19,7 +19,7 @@ struct Cloud<V: Vector> {
     h: f64,
 }
 
-impl<V: Vector<Real = f64>> FluidSampler<V> for Cloud<V> {
+impl<V: Vector<Real = f64, Position = V>> FluidSampler<V> for Cloud<V> {
     fn fold_fluid_near<S, F>(&self, x: V, init: S, mut f: F) -> S
     where
         S: Copy,
@@ -82,7 +82,7 @@ fn half_space<V: Vector<Real = f64>>(
 /// number: measured 9.5e-14 to 4.9e-13 of `|G| dp` for the three fields below (`--nocapture`
 /// prints them); asserted below 1e-10, far under the `O(|G| h)` error of an uncorrected
 /// interpolation.
-fn linear_exact<V: Vector<Real = f64>>(g: V) {
+fn linear_exact<V: Vector<Real = f64, Position = V>>(g: V) {
     let dp = 0.01;
     let cloud = half_space::<V>(16, dp, |x| RHO0 + g.dot(x), |_| V::ZERO);
     let kernel = KernelFn::<WendlandC2, V>::new(cloud.h);

@@ -4,7 +4,7 @@
 
 use clap::builder::PossibleValue;
 use clap::ValueEnum;
-use sph_solver::case::DdtScheme;
+use sph_solver::case::{DdtScheme, Precision};
 use sph_studies::tradeoff::config::{Kernel, TradeScene, Wall};
 use sph_studies::validate::SceneName;
 
@@ -66,6 +66,14 @@ choice! {
     }
 }
 
+choice! {
+    /// A value of `--precision`.
+    PrecisionChoice(Precision) {
+        Double => "double": "Every value in f64",
+        Single => "single": "Velocities, densities and the pair terms in f32; positions in f64",
+    }
+}
+
 /// The values picked, unwrapped; none picked: `all`.
 pub fn picked_or_all<W: Copy, T: Copy>(picked: &[W], unwrap: fn(W) -> T, all: &[T]) -> Vec<T> {
     if picked.is_empty() {
@@ -107,5 +115,9 @@ mod tests {
         assert_eq!(inner(|w: TradeoffScene| w.0), TradeScene::ALL);
         assert_eq!(inner(|w: WallChoice| w.0), Wall::ALL);
         assert_eq!(inner(|w: KernelChoice| w.0), Kernel::ALL);
+        assert_eq!(
+            inner(|w: PrecisionChoice| w.0),
+            [Precision::Double, Precision::Single]
+        );
     }
 }

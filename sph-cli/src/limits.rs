@@ -45,6 +45,7 @@ pub fn load_case_with(
     path: &std::path::Path,
     limits: &LimitArgs,
     end: Option<f64>,
+    precision: Option<sph_solver::case::Precision>,
 ) -> Result<(String, sph_solver::Setup), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let file = path.display().to_string();
@@ -56,6 +57,9 @@ pub fn load_case_with(
     limits.apply(&mut case.run_limits);
     if let Some(end) = end {
         case.time.end = end;
+    }
+    if let Some(p) = precision {
+        case.precision = p;
     }
     let setup = sph_solver::case::prepare(case, &text, &file).map_err(|e| e.to_string())?;
     Ok((text, setup))

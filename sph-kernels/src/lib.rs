@@ -1,7 +1,7 @@
 //! # sph-kernels
 //!
 //! The bottom layer of the SPH workspace: a scalar trait ([`Real`]), a dimension trait
-//! ([`Vector`], implemented for glam's `DVec2` and `DVec3`), and the smoothing kernels as
+//! ([`Vector`], implemented for glam's `DVec2`, `DVec3`, `Vec2` and `Vec3`), and the smoothing kernels as
 //! zero-sized types ([`WendlandC2`], [`WendlandC4`], [`CubicSpline`]) whose functions inline.
 //!
 //! ## Formulas

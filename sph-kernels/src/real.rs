@@ -3,8 +3,7 @@
 use core::fmt::Debug;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-/// A floating-point scalar (`f64` today; `f32` is implemented too so that single-precision
-/// vector types can be added without touching any code written against this trait).
+/// A floating-point scalar: `f64` (double precision) or `f32` (single).
 pub trait Real:
     Copy
     + Clone
@@ -31,6 +30,8 @@ pub trait Real:
     const ONE: Self;
     /// pi.
     const PI: Self;
+    /// True for single precision (`f32`).
+    const SINGLE: bool;
     /// Converts from `f64` (rounding where the type is narrower).
     fn from_f64(x: f64) -> Self;
     /// Converts to `f64`.
@@ -56,8 +57,9 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty) => {
+    ($t:ty, $single:expr) => {
         impl Real for $t {
+            const SINGLE: bool = $single;
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const PI: Self = core::f64::consts::PI as $t;
@@ -109,5 +111,5 @@ macro_rules! impl_real {
     };
 }
 
-impl_real!(f32);
-impl_real!(f64);
+impl_real!(f32, true);
+impl_real!(f64, false);

@@ -1,13 +1,14 @@
-//! The dimension abstraction: one trait, implemented for glam's `DVec2` and `DVec3`.
+//! The dimension and precision abstraction: one trait, implemented for glam's `DVec2` and
+//! `DVec3` (double precision) and `Vec2` and `Vec3` (single).
 //!
 //! glam has no traits of its own, so the solver is written against [`Vector`]. The scalar is an
-//! associated type ([`Vector::Real`]), so single-precision types (`Vec2`, `Vec3`) can be added by
-//! implementing this trait alone.
+//! associated type ([`Vector::Real`]); positions are held in [`Vector::Position`], the
+//! double-precision vector of the dimension, whatever the precision of the arithmetic.
 
 use crate::real::Real;
 use core::fmt::Debug;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
-use glam::{DMat2, DMat3, DVec2, DVec3};
+use glam::{DMat2, DMat3, DVec2, DVec3, Mat2, Mat3, Vec2, Vec3};
 
 /// A position, velocity or gradient in `DIM` dimensions. The last component is vertical (z up).
 pub trait Vector:
@@ -32,6 +33,10 @@ pub trait Vector:
     type Real: Real;
     /// A `DIM x DIM` matrix (renormalisation tensors, ghost-node systems).
     type Matrix: Copy + Send + Sync + Debug + 'static + core::ops::Add<Output = Self::Matrix>;
+    /// The vector positions are held in: the double-precision vector of the same dimension, so
+    /// that in single precision a position keeps the digits a long run adds to it step by step
+    /// (docs/theory.md, "Precision"); `Self` in double precision.
+    type Position: Vector<Real = f64, Position = Self::Position>;
     /// Number of dimensions (2 or 3).
     const DIM: usize;
     /// The zero vector.
@@ -80,6 +85,14 @@ pub trait Vector:
     fn max_elem(self, other: Self) -> Self;
     /// True when every component is finite.
     fn is_finite(self) -> bool;
+    /// A position difference (or any double-precision vector) in this vector's precision
+    /// (rounded to nearest in single precision; the identity in double).
+    fn from_position(p: Self::Position) -> Self;
+    /// This vector in the precision of positions (exact).
+    fn to_position(self) -> Self::Position;
+    /// `v` itself where `Self` is its own position type (double precision), so that a buffer of
+    /// vectors can serve as the second buffer of a positions' reordering; `None` in single.
+    fn as_positions(v: &mut Vec<Self>) -> Option<&mut Vec<Self::Position>>;
     /// The components as `f64`, padded with zeros to three (for output files).
     #[inline]
     fn to_xyz(self) -> [f64; 3] {
@@ -96,104 +109,79 @@ pub trait Vector:
     }
 }
 
-impl Vector for DVec2 {
-    type Real = f64;
-    type Matrix = DMat2;
-    const DIM: usize = 2;
-    const ZERO: Self = DVec2::ZERO;
-    const MAT_ZERO: DMat2 = DMat2::ZERO;
-    const MAT_IDENTITY: DMat2 = DMat2::IDENTITY;
-    #[inline(always)]
-    fn outer(self, other: Self) -> DMat2 {
-        // glam is column-major: column j is self * other_j
-        DMat2::from_cols(self * other.x, self * other.y)
-    }
-    #[inline(always)]
-    fn mat_mul(m: DMat2, v: Self) -> Self {
-        m * v
-    }
-    #[inline(always)]
-    fn mat_det(m: DMat2) -> f64 {
-        m.determinant()
-    }
-    #[inline(always)]
-    fn mat_inverse(m: DMat2) -> DMat2 {
-        m.inverse()
-    }
-    #[inline(always)]
-    fn dot(self, other: Self) -> f64 {
-        DVec2::dot(self, other)
-    }
-    #[inline(always)]
-    fn get(self, i: usize) -> f64 {
-        self[i]
-    }
-    #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
-        DVec2::new(f(0), f(1))
-    }
-    #[inline(always)]
-    fn min_elem(self, other: Self) -> Self {
-        self.min(other)
-    }
-    #[inline(always)]
-    fn max_elem(self, other: Self) -> Self {
-        self.max(other)
-    }
-    #[inline(always)]
-    fn is_finite(self) -> bool {
-        DVec2::is_finite(self)
-    }
+/// The vector type of each precision and dimension, with its matrix, the position vector and its
+/// other methods written once.
+macro_rules! impl_vector {
+    ($v:ty, $m:ty, $real:ty, $pos:ty, $dim:expr, [$($c:ident $i:literal),+], $as_positions:expr) => {
+        impl Vector for $v {
+            type Real = $real;
+            type Matrix = $m;
+            type Position = $pos;
+            const DIM: usize = $dim;
+            const ZERO: Self = <$v>::ZERO;
+            const MAT_ZERO: $m = <$m>::ZERO;
+            const MAT_IDENTITY: $m = <$m>::IDENTITY;
+            #[inline(always)]
+            fn outer(self, other: Self) -> $m {
+                // glam is column-major: column j is self * other_j
+                <$m>::from_cols($(self * other.$c),+)
+            }
+            #[inline(always)]
+            fn mat_mul(m: $m, v: Self) -> Self {
+                m * v
+            }
+            #[inline(always)]
+            fn mat_det(m: $m) -> $real {
+                m.determinant()
+            }
+            #[inline(always)]
+            fn mat_inverse(m: $m) -> $m {
+                m.inverse()
+            }
+            #[inline(always)]
+            fn dot(self, other: Self) -> $real {
+                <$v>::dot(self, other)
+            }
+            #[inline(always)]
+            fn get(self, i: usize) -> $real {
+                self[i]
+            }
+            #[inline(always)]
+            fn from_fn(mut f: impl FnMut(usize) -> $real) -> Self {
+                <$v>::new($(f($i)),+)
+            }
+            #[inline(always)]
+            fn min_elem(self, other: Self) -> Self {
+                self.min(other)
+            }
+            #[inline(always)]
+            fn max_elem(self, other: Self) -> Self {
+                self.max(other)
+            }
+            #[inline(always)]
+            fn is_finite(self) -> bool {
+                <$v>::is_finite(self)
+            }
+            #[inline(always)]
+            fn from_position(p: $pos) -> Self {
+                <$v>::new($(p.$c as $real),+)
+            }
+            #[inline(always)]
+            fn to_position(self) -> $pos {
+                <$pos>::new($(self.$c as f64),+)
+            }
+            #[inline(always)]
+            fn as_positions(v: &mut Vec<Self>) -> Option<&mut Vec<$pos>> {
+                $as_positions(v)
+            }
+        }
+    };
 }
 
-impl Vector for DVec3 {
-    type Real = f64;
-    type Matrix = DMat3;
-    const DIM: usize = 3;
-    const ZERO: Self = DVec3::ZERO;
-    const MAT_ZERO: DMat3 = DMat3::ZERO;
-    const MAT_IDENTITY: DMat3 = DMat3::IDENTITY;
-    #[inline(always)]
-    fn outer(self, other: Self) -> DMat3 {
-        DMat3::from_cols(self * other.x, self * other.y, self * other.z)
-    }
-    #[inline(always)]
-    fn mat_mul(m: DMat3, v: Self) -> Self {
-        m * v
-    }
-    #[inline(always)]
-    fn mat_det(m: DMat3) -> f64 {
-        m.determinant()
-    }
-    #[inline(always)]
-    fn mat_inverse(m: DMat3) -> DMat3 {
-        m.inverse()
-    }
-    #[inline(always)]
-    fn dot(self, other: Self) -> f64 {
-        DVec3::dot(self, other)
-    }
-    #[inline(always)]
-    fn get(self, i: usize) -> f64 {
-        self[i]
-    }
-    #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
-        DVec3::new(f(0), f(1), f(2))
-    }
-    #[inline(always)]
-    fn min_elem(self, other: Self) -> Self {
-        self.min(other)
-    }
-    #[inline(always)]
-    fn max_elem(self, other: Self) -> Self {
-        self.max(other)
-    }
-    #[inline(always)]
-    fn is_finite(self) -> bool {
-        DVec3::is_finite(self)
-    }
-}
+impl_vector!(DVec2, DMat2, f64, DVec2, 2, [x 0, y 1], Some);
+impl_vector!(DVec3, DMat3, f64, DVec3, 3, [x 0, y 1, z 2], Some);
+impl_vector!(Vec2, Mat2, f32, DVec2, 2, [x 0, y 1], |_| None);
+impl_vector!(Vec3, Mat3, f32, DVec3, 3, [x 0, y 1, z 2], |_| None);
 
 #[cfg(test)]
 mod tests {

@@ -81,9 +81,9 @@ pub enum GridError {
 /// follow the particle bounds as without periodicity.
 #[derive(Clone, Debug)]
 pub struct CellGrid<V: Vector> {
-    cell_size: V::Real,
-    inv_cell: V::Real,
-    origin: V,
+    cell_size: f64,
+    inv_cell: f64,
+    origin: V::Position,
     dims: [usize; 3],
     max_cells: usize,
     /// `cell_start[c]..cell_start[c + 1]` are the sorted indices of cell `c`.
@@ -92,7 +92,7 @@ pub struct CellGrid<V: Vector> {
     order: Vec<u32>,
     n_active: usize,
     /// The period of each axis, `None` where it is not periodic.
-    periodic: [Option<PeriodicAxis<V::Real>>; 3],
+    periodic: [Option<PeriodicAxis<f64>>; 3],
     /// Any entry of `periodic` set: the only test the non-periodic paths pay.
     any_periodic: bool,
 }
@@ -106,10 +106,11 @@ pub const DEFAULT_MAX_CELLS: usize = 1 << 28;
 impl<V: Vector> CellGrid<V> {
     /// An empty grid with cells of side `cell_size` (the kernel support radius, `2h`).
     pub fn new(cell_size: V::Real) -> Self {
+        let cell_size = cell_size.to_f64();
         Self {
             cell_size,
-            inv_cell: V::Real::ONE / cell_size,
-            origin: V::ZERO,
+            inv_cell: 1.0 / cell_size,
+            origin: <V::Position as Vector>::ZERO,
             dims: [1; 3],
             max_cells: DEFAULT_MAX_CELLS,
             cell_start: vec![0, 0],
@@ -139,7 +140,7 @@ impl<V: Vector> CellGrid<V> {
     ///
     /// The last sort is discarded (the grid answers no query until the next [`CellGrid::sort`]),
     /// since its cells were laid out for the old periods.
-    pub fn set_periodic(&mut self, axis: usize, lo: V::Real, hi: V::Real) -> Result<(), GridError> {
+    pub fn set_periodic(&mut self, axis: usize, lo: f64, hi: f64) -> Result<(), GridError> {
         if axis >= V::DIM {
             return Err(GridError::BadAxis { axis, dim: V::DIM });
         }
@@ -166,7 +167,7 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// The period `(lo, hi)` of axis `axis`, or `None` if it is not periodic.
-    pub fn periodic(&self, axis: usize) -> Option<(V::Real, V::Real)> {
+    pub fn periodic(&self, axis: usize) -> Option<(f64, f64)> {
         self.periodic.get(axis).copied().flatten().map(|p| (p.lo, p.hi))
     }
 
@@ -177,11 +178,11 @@ impl<V: Vector> CellGrid<V> {
     /// away that the period is below its rounding error (~1e16 periods) goes to `lo`.
     /// Non-finite components are returned as they are, for [`CellGrid::sort`] to report.
     #[inline]
-    pub fn wrap(&self, x: V) -> V {
+    pub fn wrap(&self, x: V::Position) -> V::Position {
         if !self.any_periodic {
             return x;
         }
-        V::from_fn(|d| match &self.periodic[d] {
+        <V::Position as Vector>::from_fn(|d| match &self.periodic[d] {
             Some(p) => p.wrap(x.get(d)),
             None => x.get(d),
         })
@@ -204,13 +205,13 @@ impl<V: Vector> CellGrid<V> {
     /// Reserves room for a grid over the box `[lo, hi]` and `particles` particles, so that later
     /// sorts within those bounds allocate nothing (the solver reserves its whole domain). On a
     /// periodic axis the box is the period, whatever `lo` and `hi` say.
-    pub fn reserve(&mut self, lo: V, hi: V, particles: usize) {
+    pub fn reserve(&mut self, lo: V::Position, hi: V::Position, particles: usize) {
         let mut cells = 1usize;
         for d in 0..V::DIM {
             let along = match &self.periodic[d] {
                 Some(p) => p.cells,
                 None => {
-                    let extent = ((hi.get(d) - lo.get(d)) * self.inv_cell).to_f64().max(0.0);
+                    let extent = ((hi.get(d) - lo.get(d)) * self.inv_cell).max(0.0);
                     extent.floor() as usize + 2
                 }
             };
@@ -227,7 +228,7 @@ impl<V: Vector> CellGrid<V> {
 
     /// Side of a cell.
     pub fn cell_size(&self) -> V::Real {
-        self.cell_size
+        V::Real::from_f64(self.cell_size)
     }
 
     /// Number of cells along each axis (the unused third axis is 1 in 2D; a periodic axis has
@@ -255,11 +256,15 @@ impl<V: Vector> CellGrid<V> {
     /// Returns the permutation (new index to old index). The grid is valid for `positions`
     /// reordered by it; until the caller reorders, neighbour queries are meaningless.
     /// Allocates only when the particle count or the number of cells grows.
-    pub fn sort(&mut self, positions: &[V], excluded: Option<&[bool]>) -> Result<&[u32], GridError> {
+    pub fn sort(
+        &mut self,
+        positions: &[V::Position],
+        excluded: Option<&[bool]>,
+    ) -> Result<&[u32], GridError> {
         let n = positions.len();
         let is_excluded = |i: usize| excluded.is_some_and(|e| e[i]);
         // bounds of the included particles (min/max are exact, so the reduction is deterministic)
-        let big = V::splat(V::Real::from_f64(f64::MAX));
+        let big = <V::Position as Vector>::splat(f64::MAX);
         let (lo, hi) = (0..n)
             .into_par_iter()
             .with_min_len(4096)
@@ -276,7 +281,7 @@ impl<V: Vector> CellGrid<V> {
         let mut dims = [1usize; 3];
         if any {
             for (d, dim) in dims.iter_mut().enumerate().take(V::DIM) {
-                let extent = ((hi.get(d) - lo.get(d)) * self.inv_cell).to_f64();
+                let extent = (hi.get(d) - lo.get(d)) * self.inv_cell;
                 // saturating: a far-away particle must give TooManyCells, not an overflow
                 *dim = (extent.floor() as usize).saturating_add(1);
             }
@@ -290,7 +295,8 @@ impl<V: Vector> CellGrid<V> {
                 }
             }
             let origin = self.origin;
-            self.origin = V::from_fn(|d| self.periodic[d].map_or(origin.get(d), |p| p.lo));
+            self.origin =
+                <V::Position as Vector>::from_fn(|d| self.periodic[d].map_or(origin.get(d), |p| p.lo));
         }
         let cells = dims
             .iter()
@@ -317,7 +323,7 @@ impl<V: Vector> CellGrid<V> {
                     *c = if is_excluded(i) {
                         EXCLUDED
                     } else {
-                        cell_index_axes::<V>(positions[i], origin, inv_axes, dims) as u32
+                        cell_index_axes::<V::Position>(positions[i], origin, inv_axes, dims) as u32
                     }
                 });
         } else {
@@ -329,7 +335,7 @@ impl<V: Vector> CellGrid<V> {
                     *c = if is_excluded(i) {
                         EXCLUDED
                     } else {
-                        cell_index::<V>(positions[i], origin, inv, dims) as u32
+                        cell_index::<V::Position>(positions[i], origin, inv, dims) as u32
                     }
                 });
         }
@@ -378,7 +384,7 @@ impl<V: Vector> CellGrid<V> {
     /// and `x - x_j` is the minimum image (see [`CellGrid::set_periodic`]). A non-finite
     /// coordinate on a periodic axis finds nothing.
     #[inline(always)]
-    pub fn for_each_neighbor<F>(&self, x: V, positions: &[V], f: F)
+    pub fn for_each_neighbor<F>(&self, x: V::Position, positions: &[V::Position], f: F)
     where
         F: FnMut(usize, V, V::Real),
     {
@@ -399,7 +405,7 @@ impl<V: Vector> CellGrid<V> {
     /// (a store through an escaped address might change them). Passed by value the state stays
     /// in registers (the coarse dam break's force loop: 2026-12-17, docs/performance.md).
     #[inline(always)]
-    pub fn fold_neighbors<S, F>(&self, x: V, positions: &[V], init: S, mut f: F) -> S
+    pub fn fold_neighbors<S, F>(&self, x: V::Position, positions: &[V::Position], init: S, mut f: F) -> S
     where
         S: Copy,
         F: FnMut(S, usize, V, V::Real) -> S,
@@ -422,7 +428,7 @@ impl<V: Vector> CellGrid<V> {
     /// instead of a branch. Returns `None`, calling nothing, on a grid with a periodic axis,
     /// whose window wraps around the period (use `fold_neighbors` there).
     #[inline(always)]
-    pub fn fold_rows<S, F>(&self, x: V, init: S, mut f: F) -> Option<S>
+    pub fn fold_rows<S, F>(&self, x: V::Position, init: S, mut f: F) -> Option<S>
     where
         S: Copy,
         F: FnMut(S, usize, usize) -> S,
@@ -439,24 +445,25 @@ impl<V: Vector> CellGrid<V> {
     /// (`x_j` one of the sorted positions): on a periodic axis the minimum image of
     /// `wrap(x) - x_j`. For a list of neighbours kept by index, whose offsets are computed again.
     #[inline(always)]
-    pub fn displacement(&self, x: V, xj: V) -> V {
+    pub fn displacement(&self, x: V::Position, xj: V::Position) -> V {
         if self.any_periodic {
             return self.displacement_periodic(x, xj);
         }
-        x - xj
+        V::from_position(x - xj)
     }
 
     /// The squared cut-off of the queries, `cell_size^2`: a particle `j` is a neighbour of `x`
     /// where `|x - x_j|^2 < cutoff_squared()`, computed as `(x - x_j).length_squared()`.
     #[inline(always)]
     pub fn cutoff_squared(&self) -> V::Real {
-        self.cell_size * self.cell_size
+        let c = V::Real::from_f64(self.cell_size);
+        c * c
     }
 
     /// [`CellGrid::fold_neighbors`] on a grid with periodic axes: the state lives in this
     /// never-inlined function, so its address does not escape the caller's loop.
     #[inline(never)]
-    fn fold_neighbors_periodic<S, F>(&self, x: V, positions: &[V], init: S, mut f: F) -> S
+    fn fold_neighbors_periodic<S, F>(&self, x: V::Position, positions: &[V::Position], init: S, mut f: F) -> S
     where
         S: Copy,
         F: FnMut(S, usize, V, V::Real) -> S,
@@ -469,14 +476,14 @@ impl<V: Vector> CellGrid<V> {
     /// The non-periodic query's cell scan: `f(j, x - x_j, |x - x_j|^2)` for every included
     /// particle strictly within `cell_size` of `x`.
     #[inline(always)]
-    fn scan_cells<F>(&self, x: V, positions: &[V], mut f: F)
+    fn scan_cells<F>(&self, x: V::Position, positions: &[V::Position], mut f: F)
     where
         F: FnMut(usize, V, V::Real),
     {
         let support2 = self.cutoff_squared();
         self.scan_rows(x, |start, end| {
             for (j, &xj) in positions[start..end].iter().enumerate() {
-                let r = x - xj;
+                let r = V::from_position(x - xj);
                 let r2 = r.length_squared();
                 if r2 < support2 {
                     f(start + j, r, r2);
@@ -488,7 +495,7 @@ impl<V: Vector> CellGrid<V> {
     /// `f(start, end)` for each row of cells within one cell size of `x` (non-periodic): the
     /// sorted indices `start..end` of the row's particles, rows in order of their cells.
     #[inline(always)]
-    fn scan_rows<F>(&self, x: V, mut f: F)
+    fn scan_rows<F>(&self, x: V::Position, mut f: F)
     where
         F: FnMut(usize, usize),
     {
@@ -498,7 +505,7 @@ impl<V: Vector> CellGrid<V> {
         for d in 0..V::DIM {
             let n = self.dims[d] as isize;
             // clamp in f64 first: a far-away query must not overflow
-            let c = rel.get(d).to_f64().clamp(-4.0, n as f64 + 4.0);
+            let c = rel.get(d).clamp(-4.0, n as f64 + 4.0);
             // the cells within one cell size of x, widened by a few ulps of `c`: rounding in
             // `(x - origin) / cell_size` can put a particle two cells from x although its
             // computed distance is below cell_size (particles on cell faces); the slack covers
@@ -526,7 +533,11 @@ impl<V: Vector> CellGrid<V> {
 
 impl<V: Vector> CellGrid<V> {
     /// The first included particle outside its period on a periodic axis, as an error.
-    fn check_in_periods(&self, positions: &[V], excluded: Option<&[bool]>) -> Result<(), GridError> {
+    fn check_in_periods(
+        &self,
+        positions: &[V::Position],
+        excluded: Option<&[bool]>,
+    ) -> Result<(), GridError> {
         for (index, x) in positions.iter().enumerate() {
             if excluded.is_some_and(|e| e[index]) {
                 continue;
@@ -543,7 +554,7 @@ impl<V: Vector> CellGrid<V> {
     }
 
     /// The inverse cell side along each axis: `n / L` on periodic axes, `1 / cell_size` else.
-    fn inv_axes(&self) -> [V::Real; 3] {
+    fn inv_axes(&self) -> [f64; 3] {
         let mut inv = [self.inv_cell; 3];
         for (i, p) in inv.iter_mut().zip(&self.periodic) {
             if let Some(p) = p {

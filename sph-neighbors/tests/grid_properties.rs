@@ -21,7 +21,7 @@ mod fold_check;
 // ---------------------------------------------------------------------------------------------
 
 /// Old indices of the included particles strictly within `cs` of `x`, by brute force.
-fn brute_force<V: Vector<Real = f64>>(
+fn brute_force<V: Vector<Real = f64, Position = V>>(
     positions: &[V],
     excluded: Option<&[bool]>,
     cs: f64,
@@ -35,7 +35,7 @@ fn brute_force<V: Vector<Real = f64>>(
 }
 
 /// Old indices the grid yields for `x`, sorted; checks the arguments of every call on the way.
-fn grid_query<V: Vector<Real = f64>>(
+fn grid_query<V: Vector<Real = f64, Position = V>>(
     grid: &CellGrid<V>,
     sorted: &[V],
     order: &[u32],
@@ -65,7 +65,7 @@ fn grid_query<V: Vector<Real = f64>>(
 
 /// The cell of `x` as the grid defines it (origin = lower corner of the included particles,
 /// `floor((x - origin) / cell_size)` clamped into the grid), recomputed independently.
-fn cell_of<V: Vector<Real = f64>>(x: V, origin: V, cs: f64, dims: [usize; 3]) -> usize {
+fn cell_of<V: Vector<Real = f64, Position = V>>(x: V, origin: V, cs: f64, dims: [usize; 3]) -> usize {
     let inv = 1.0 / cs;
     let mut c = [0usize; 3];
     for (d, cd) in c.iter_mut().enumerate().take(V::DIM) {
@@ -77,7 +77,7 @@ fn cell_of<V: Vector<Real = f64>>(x: V, origin: V, cs: f64, dims: [usize; 3]) ->
 
 /// Everything about one cloud: sort, check the permutation and its cell order, then compare
 /// the neighbours of every particle and of every extra query point with brute force.
-fn check_cloud<V: Vector<Real = f64>>(
+fn check_cloud<V: Vector<Real = f64, Position = V>>(
     positions: &[V],
     excluded: Option<&[bool]>,
     cs: f64,
@@ -164,7 +164,7 @@ fn check_cloud<V: Vector<Real = f64>>(
 }
 
 /// The bits of the components, so that NaN positions compare equal to themselves.
-fn bits<V: Vector<Real = f64>>(x: V) -> [u64; 3] {
+fn bits<V: Vector<Real = f64, Position = V>>(x: V) -> [u64; 3] {
     x.to_xyz().map(f64::to_bits)
 }
 
@@ -190,7 +190,7 @@ fn next_up(x: f64) -> f64 {
     }
 }
 
-fn to_v<V: Vector<Real = f64>>(p: &[[f64; 3]]) -> Vec<V> {
+fn to_v<V: Vector<Real = f64, Position = V>>(p: &[[f64; 3]]) -> Vec<V> {
     p.iter().map(|c| V::from_f64_slice(c)).collect()
 }
 
@@ -443,7 +443,7 @@ proptest! {
 /// clouds are large enough (> 4096 particles, the parallel chunk) for the work to be split.
 #[test]
 fn independent_of_thread_count() {
-    fn run<V: Vector<Real = f64>>(
+    fn run<V: Vector<Real = f64, Position = V>>(
         pos: &[V],
         excl: &[bool],
         cs: f64,
@@ -464,7 +464,7 @@ fn independent_of_thread_count() {
             .collect();
         (order, grid.n_active(), grid.dims(), lists)
     }
-    fn check<V: Vector<Real = f64>>(seed: u64, n: usize) {
+    fn check<V: Vector<Real = f64, Position = V>>(seed: u64, n: usize) {
         let mut rng = Lcg(seed);
         let pos: Vec<V> = (0..n).map(|_| V::from_fn(|_| 10.0 * rng.next() - 5.0)).collect();
         let excl: Vec<bool> = (0..n).map(|_| rng.next() < 0.05).collect();

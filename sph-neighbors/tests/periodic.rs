@@ -58,7 +58,7 @@ fn nudge(x: f64, n: i32) -> f64 {
 
 /// Every included particle with an image strictly within `cs` of `x`: `(old index, x - x_j - k L)`,
 /// sorted by index. Fails if two images of one particle are neighbours.
-fn brute_force<V: Vector<Real = f64>>(
+fn brute_force<V: Vector<Real = f64, Position = V>>(
     positions: &[V],
     excluded: Option<&[bool]>,
     periods: &Periods,
@@ -100,7 +100,7 @@ fn brute_force<V: Vector<Real = f64>>(
 
 /// What the grid yields for `x`: `(old index, r)` sorted by index; checks `j < n_active`, that
 /// `r^2` is the squared length of `r`, and that no particle is yielded twice.
-fn grid_query<V: Vector<Real = f64>>(
+fn grid_query<V: Vector<Real = f64, Position = V>>(
     grid: &CellGrid<V>,
     sorted: &[V],
     order: &[u32],
@@ -128,7 +128,7 @@ fn grid_query<V: Vector<Real = f64>>(
 }
 
 /// A grid of cell size `cs` with the given periods, sorted over `positions`.
-fn periodic_grid<V: Vector<Real = f64>>(
+fn periodic_grid<V: Vector<Real = f64, Position = V>>(
     positions: &[V],
     excluded: Option<&[bool]>,
     periods: &Periods,
@@ -148,7 +148,7 @@ fn periodic_grid<V: Vector<Real = f64>>(
 
 /// Sorts, then compares the neighbours of every particle (at its own position, which lies in
 /// the periods) and of every query point with brute force.
-fn check_cloud<V: Vector<Real = f64>>(
+fn check_cloud<V: Vector<Real = f64, Position = V>>(
     positions: &[V],
     excluded: Option<&[bool]>,
     periods: &Periods,
@@ -255,7 +255,7 @@ fn particles(n: std::ops::Range<usize>) -> impl Strategy<Value = Vec<RawParticle
 }
 
 /// Builds a cloud and its queries from the raw material and runs [`check_cloud`].
-fn run_case<V: Vector<Real = f64>>(
+fn run_case<V: Vector<Real = f64, Position = V>>(
     axes: [(f64, usize, f64, bool); 3],
     cs: f64,
     raw: &[RawParticle],

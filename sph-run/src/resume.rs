@@ -123,6 +123,9 @@ pub fn prepare(dir: &Path, case: Option<&Path>, changes: ResumeChanges) -> Resul
     }
     parsed.name = manifest.name.clone();
     parsed.time.end = manifest.end;
+    if let Some(p) = manifest.precision {
+        parsed.precision = p;
+    }
     let setup = sph_solver::case::prepare(parsed, &text, &file)?;
     Ok(Resumable {
         setup,

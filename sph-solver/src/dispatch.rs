@@ -4,8 +4,8 @@
 //! step is static.
 
 use crate::case::{
-    BoundaryKind, BuiltParticles, DdtScheme, KernelKind, MdbcMode, MdbcVariant, ProbeSettings, Setup,
-    ViscosityKind,
+    BoundaryKind, BuiltParticles, DdtScheme, KernelKind, MdbcMode, MdbcVariant, Precision, ProbeSettings,
+    Setup, ViscosityKind,
 };
 use crate::checkpoint::CheckpointError;
 use crate::diagnostics::{Diagnostics, Snapshot};
@@ -18,10 +18,10 @@ use crate::particles::{FluidParticles, WallParticles};
 use crate::solver::Solver;
 use crate::solver_core::Core;
 use crate::viscosity::{Artificial, Inviscid, Laminar, Viscosity};
-use glam::{DVec2, DVec3};
+use glam::{DVec2, DVec3, Vec2, Vec3};
 use sph_boundary::{Dbc, Mdbc, MdbcVelocity, NoWalls, PressureClone, WallModel, Walls};
 use sph_ddt::{Antuono, DensityDiffusion, Ferrari, Fourtakas, Green, Molteni, NoDiffusion};
-use sph_kernels::{CubicSpline, Kernel, Vector, WendlandC2, WendlandC4};
+use sph_kernels::{CubicSpline, Kernel, Real, Vector, WendlandC2, WendlandC4};
 
 /// A running simulation, whatever its combination of terms.
 pub trait Simulation: Send {
@@ -54,7 +54,7 @@ pub trait Simulation: Send {
 
 impl<V, K, D, B, Vi> Simulation for Solver<V, K, D, B, Vi>
 where
-    V: Vector<Real = f64>,
+    V: Vector,
     K: Kernel,
     D: DensityDiffusion<V>,
     B: WallModel<V>,
@@ -99,8 +99,9 @@ where
     }
     fn describe(&self) -> String {
         format!(
-            "{}D {} ddt={}{} walls={} viscosity={} gravity={}",
+            "{}D {}{} ddt={}{} walls={} viscosity={} gravity={}",
             V::DIM,
+            if <V::Real as Real>::SINGLE { "single " } else { "" },
             K::NAME,
             D::NAME,
             if D::ACTIVE {
@@ -110,7 +111,7 @@ where
             },
             self.terms.wall_model.name(),
             Vi::NAME,
-            if self.core.gravity.length_squared() > 0.0 {
+            if self.core.gravity.length_squared() > V::Real::ZERO {
                 "on"
             } else {
                 "off"
@@ -131,16 +132,15 @@ pub fn build_simulation_from(
     setup: &Setup,
     particles: BuiltParticles,
 ) -> Result<Box<dyn Simulation>, SolverError> {
-    match setup.dim() {
-        2 => with_kernel::<DVec2>(setup, particles),
-        _ => with_kernel::<DVec3>(setup, particles),
+    match (setup.dim(), setup.case().precision) {
+        (2, Precision::Double) => with_kernel::<DVec2>(setup, particles),
+        (_, Precision::Double) => with_kernel::<DVec3>(setup, particles),
+        (2, Precision::Single) => with_kernel::<Vec2>(setup, particles),
+        (_, Precision::Single) => with_kernel::<Vec3>(setup, particles),
     }
 }
 
-fn with_kernel<V: Vector<Real = f64>>(
-    s: &Setup,
-    p: BuiltParticles,
-) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_kernel<V: Vector>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     match s.case().kernel {
         KernelKind::WendlandC2 => with_ddt::<V, WendlandC2>(s, p),
         KernelKind::WendlandC4 => with_ddt::<V, WendlandC4>(s, p),
@@ -148,46 +148,44 @@ fn with_kernel<V: Vector<Real = f64>>(
     }
 }
 
-fn with_ddt<V: Vector<Real = f64>, K: Kernel>(
-    s: &Setup,
-    p: BuiltParticles,
-) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_ddt<V: Vector, K: Kernel>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     let d = &s.case().ddt;
     let policy = d.policy(&s.case().boundary);
-    let delta = d.delta();
-    if delta == 0.0 {
+    if d.delta() == 0.0 {
         return with_walls::<V, K, _>(s, p, NoDiffusion);
     }
+    let r = <V::Real as Real>::from_f64;
+    let (delta, h, c0) = (r(d.delta()), r(s.h()), r(s.c0()));
     match d.scheme {
         DdtScheme::None => with_walls::<V, K, _>(s, p, NoDiffusion),
-        DdtScheme::Molteni => with_walls::<V, K, _>(s, p, Molteni::new(delta, s.h(), s.c0(), policy)),
+        DdtScheme::Molteni => with_walls::<V, K, _>(s, p, Molteni::new(delta, h, c0, policy)),
         DdtScheme::Ferrari => with_walls::<V, K, _>(s, p, Ferrari::new(delta, policy)),
-        DdtScheme::Antuono => with_walls::<V, K, _>(s, p, Antuono::new(delta, s.h(), s.c0(), policy)),
+        DdtScheme::Antuono => with_walls::<V, K, _>(s, p, Antuono::new(delta, h, c0, policy)),
         DdtScheme::Green => with_walls::<V, K, _>(s, p, Green::new(delta, policy)),
         // Without vertical gravity the hydrostatic correction `rho^H_ab` is exactly zero and
         // Fourtakas is Molteni with the same near-wall policy: the scene does not pay for the
         // series it would evaluate to zero (bitwise the same result, `fourtakas_without_gravity`).
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
-            with_walls::<V, K, _>(s, p, Molteni::new(delta, s.h(), s.c0(), policy))
+            with_walls::<V, K, _>(s, p, Molteni::new(delta, h, c0, policy))
         }
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
             s,
             p,
             Fourtakas::new(
                 delta,
-                s.h(),
-                s.c0(),
-                s.case().rho0,
-                s.g_down(),
-                s.b(),
-                GAMMA,
+                h,
+                c0,
+                r(s.case().rho0),
+                r(s.g_down()),
+                r(s.b()),
+                r(GAMMA),
                 policy,
             ),
         ),
     }
 }
 
-fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
+fn with_walls<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     s: &Setup,
     p: BuiltParticles,
     ddt: D,
@@ -195,8 +193,10 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
     if p.wall_pos.is_empty() {
         return with_viscosity::<V, K, D, _>(s, p, ddt, NoWalls);
     }
+    let r = <V::Real as Real>::from_f64;
+    let rho0 = r(s.case().rho0);
     match s.case().boundary {
-        BoundaryKind::Dbc => with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Dbc(Dbc { rho0: s.case().rho0 })),
+        BoundaryKind::Dbc => with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Dbc(Dbc { rho0 })),
         BoundaryKind::Mdbc {
             velocity,
             det_min,
@@ -208,16 +208,16 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
                 MdbcMode::NoSlip => MdbcVelocity::NoSlip,
                 MdbcMode::FreeSlip => MdbcVelocity::FreeSlip,
             };
-            let mut m = Mdbc::new(s.case().rho0, mode);
+            let mut m = Mdbc::new(rho0, mode);
             if let Some(d) = det_min {
-                m.det_min = d;
+                m.det_min = r(d);
             }
             if let Some(v) = submerged_min {
-                m.submerged_min = v;
+                m.submerged_min = r(v);
             }
             if let Some((variant, no_penetration)) = s.case().boundary.mdbc_variant() {
                 if variant == MdbcVariant::PressureClone {
-                    m.clone = Some(PressureClone::new(s.b(), GAMMA, s.case().dp));
+                    m.clone = Some(PressureClone::new(r(s.b()), r(GAMMA), r(s.case().dp)));
                 }
                 m.no_penetration = no_penetration;
             }
@@ -226,20 +226,28 @@ fn with_walls<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>>(
     }
 }
 
-fn with_viscosity<V: Vector<Real = f64>, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>(
+fn with_viscosity<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>(
     s: &Setup,
     p: BuiltParticles,
     ddt: D,
     walls: B,
 ) -> Result<Box<dyn Simulation>, SolverError> {
+    let r = <V::Real as Real>::from_f64;
     match s.case().viscosity {
         ViscosityKind::None => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
         ViscosityKind::Artificial { alpha: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
-        ViscosityKind::Artificial { alpha } => {
-            finish::<V, K, D, B, _>(s, p, ddt, walls, Artificial { alpha, h: s.h() })
-        }
+        ViscosityKind::Artificial { alpha } => finish::<V, K, D, B, _>(
+            s,
+            p,
+            ddt,
+            walls,
+            Artificial {
+                alpha: r(alpha),
+                h: r(s.h()),
+            },
+        ),
         ViscosityKind::Laminar { nu: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
-        ViscosityKind::Laminar { nu } => finish::<V, K, D, B, _>(s, p, ddt, walls, Laminar { nu0: nu }),
+        ViscosityKind::Laminar { nu } => finish::<V, K, D, B, _>(s, p, ddt, walls, Laminar { nu0: r(nu) }),
     }
 }
 
@@ -254,7 +262,7 @@ fn finish<V, K, D, B, Vi>(
     visc: Vi,
 ) -> Result<Box<dyn Simulation>, SolverError>
 where
-    V: Vector<Real = f64>,
+    V: Vector,
     K: Kernel,
     D: DensityDiffusion<V>,
     B: WallModel<V>,
@@ -277,7 +285,7 @@ where
 
 /// What the case sets on the core after the particles: wall motion, damping zones, shifting and
 /// periodic axes (generic over the dimension only).
-fn configure<V: Vector<Real = f64>>(core: &mut Core<V>, s: &Setup) -> Result<(), SolverError> {
+fn configure<V: Vector>(core: &mut Core<V>, s: &Setup) -> Result<(), SolverError> {
     core.set_wall_motion(s.wall_groups().iter().map(|g| g.motion.clone()).collect())?;
     core.set_damping(s.case().damping.clone());
     core.set_shifting(s.case().shifting);
@@ -289,37 +297,39 @@ fn configure<V: Vector<Real = f64>>(core: &mut Core<V>, s: &Setup) -> Result<(),
 }
 
 /// The solver constants of a case.
-pub fn params_of<V: Vector<Real = f64>>(s: &Setup) -> Params<V> {
+pub fn params_of<V: Vector>(s: &Setup) -> Params<V> {
+    // each constant computed in f64 and rounded once to the solver's precision
+    let r = <V::Real as Real>::from_f64;
     Params {
-        dp: s.case().dp,
-        h: s.h(),
-        rho0: s.case().rho0,
-        c0: s.c0(),
-        mass: s.mass(),
-        eta2: 0.01 * s.h() * s.h(),
-        cfl: s.case().time.cfl,
+        dp: r(s.case().dp),
+        h: r(s.h()),
+        rho0: r(s.case().rho0),
+        c0: r(s.c0()),
+        mass: r(s.mass()),
+        eta2: r(0.01 * s.h() * s.h()),
+        cfl: r(s.case().time.cfl),
         // a quarter of the acoustic step: 0.05 h/c0 at the default CFL 0.2 (a fixed 0.05 h/c0
         // made every run with CFL <= 0.05 stop at its first step)
-        dt_min: 0.25 * s.case().time.cfl * s.h() / s.c0(),
-        rho_min: s.case().limits.rho_min,
-        rho_max: s.case().limits.rho_max,
-        domain_min: V::from_f64_slice(&s.domain_min()),
-        domain_max: V::from_f64_slice(&s.domain_max()),
+        dt_min: r(0.25 * s.case().time.cfl * s.h() / s.c0()),
+        rho_min: r(s.case().limits.rho_min),
+        rho_max: r(s.case().limits.rho_max),
+        domain_min: <V::Position as Vector>::from_f64_slice(&s.domain_min()),
+        domain_max: <V::Position as Vector>::from_f64_slice(&s.domain_max()),
         integrator: s.case().integrator,
         verlet_euler_every: 40,
-        background_pressure: s.case().background_pressure,
+        background_pressure: r(s.case().background_pressure),
     }
 }
 
 /// The fluid particles of a case (a copy of the setup's).
-pub fn fluid_of<V: Vector<Real = f64>>(s: &Setup) -> FluidParticles<V> {
+pub fn fluid_of<V: Vector>(s: &Setup) -> FluidParticles<V> {
     let p = s.particles();
     fluid_from(p.fluid_pos.clone(), p.fluid_vel.clone(), p.fluid_rho.clone())
 }
 
 /// The wall particles of a case (density `rho0`, ids after the fluid's, mDBC normals; a copy
 /// of the setup's).
-pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
+pub fn walls_of<V: Vector>(s: &Setup) -> WallParticles<V> {
     let p = s.particles();
     walls_from(
         s,
@@ -332,10 +342,7 @@ pub fn walls_of<V: Vector<Real = f64>>(s: &Setup) -> WallParticles<V> {
 
 /// The solver's fluid and wall particles from the built ones, each array consumed as it is
 /// converted (in place where the solver's vector is the built `[f64; 3]`'s size, as in 3D).
-fn particles_from<V: Vector<Real = f64>>(
-    s: &Setup,
-    p: BuiltParticles,
-) -> (FluidParticles<V>, WallParticles<V>) {
+fn particles_from<V: Vector>(s: &Setup, p: BuiltParticles) -> (FluidParticles<V>, WallParticles<V>) {
     let n_fluid = p.fluid_pos.len();
     let BuiltParticles {
         fluid_pos,
@@ -350,20 +357,17 @@ fn particles_from<V: Vector<Real = f64>>(
     (fluid, walls_from(s, n_fluid, wall_pos, wall_normal, &wall_group))
 }
 
-fn vectors<V: Vector<Real = f64>>(v: Vec<[f64; 3]>) -> Vec<V> {
+fn vectors<V: Vector>(v: Vec<[f64; 3]>) -> Vec<V> {
     v.into_iter().map(|x| V::from_f64_slice(&x)).collect()
 }
 
-fn fluid_from<V: Vector<Real = f64>>(
-    pos: Vec<[f64; 3]>,
-    vel: Vec<[f64; 3]>,
-    rho: Vec<f64>,
-) -> FluidParticles<V> {
+fn fluid_from<V: Vector>(pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>, rho: Vec<f64>) -> FluidParticles<V> {
     let pos = vectors(pos);
+    let rho = rho.into_iter().map(<V::Real as Real>::from_f64).collect();
     FluidParticles::new(pos, vectors(vel), rho)
 }
 
-fn walls_from<V: Vector<Real = f64>>(
+fn walls_from<V: Vector>(
     s: &Setup,
     n_fluid: usize,
     pos: Vec<[f64; 3]>,
@@ -371,7 +375,8 @@ fn walls_from<V: Vector<Real = f64>>(
     group: &[u16],
 ) -> WallParticles<V> {
     let n = pos.len();
-    let mut w = WallParticles::new(vectors(pos), vec![s.case().rho0; n], n_fluid as u32);
+    let rho0 = <V::Real as Real>::from_f64(s.case().rho0);
+    let mut w = WallParticles::new(vectors(pos), vec![rho0; n], n_fluid as u32);
     // the ghost vectors are mDBC's alone (the case computes them for every wall)
     if normal.len() == n && matches!(s.case().boundary, BoundaryKind::Mdbc { .. }) {
         w.set_normals(vectors(normal));

@@ -30,7 +30,7 @@ use sph_neighbors::CellGrid;
 /// The fluid seen by a wall model (mDBC's ghost nodes read it).
 struct FluidNeighbourhood<'a, V: Vector> {
     grid: &'a CellGrid<V>,
-    pos: &'a [V],
+    pos: &'a [V::Position],
     rho: &'a [V::Real],
     vel: &'a [V],
     mass: V::Real,
@@ -38,7 +38,7 @@ struct FluidNeighbourhood<'a, V: Vector> {
 
 impl<V: Vector> FluidSampler<V> for FluidNeighbourhood<'_, V> {
     #[inline(always)]
-    fn fold_fluid_near<S, F>(&self, x: V, init: S, mut f: F) -> S
+    fn fold_fluid_near<S, F>(&self, x: V::Position, init: S, mut f: F) -> S
     where
         S: Copy,
         F: FnMut(S, V, V::Real, V::Real, V::Real, V) -> S,
@@ -272,8 +272,8 @@ fn offer_neighbours<V: Vector, G: Copy + Default, F>(
     block: &mut PairBlock<V, G>,
     sums: PairSums<V>,
     grid: &CellGrid<V>,
-    x: V,
-    positions: &[V],
+    x: V::Position,
+    positions: &[V::Position],
     skip: usize,
     isa: Isa,
     mut flush: F,
@@ -342,7 +342,7 @@ impl<V: Vector, D: DensityDiffusion<V>> NeighbourSource<V, D::Gradient> for Flui
 /// `m_b / m` and no diffusion gradient, and the term takes its density shifted as the scheme
 /// shifts the fluid's.
 struct WallSource<'a, V: Vector, D> {
-    pos: &'a [V],
+    pos: &'a [V::Position],
     vel: &'a [V],
     rho: &'a [V::Real],
     press: &'a [V::Real],
@@ -361,7 +361,11 @@ impl<V: Vector, D: DensityDiffusion<V>> NeighbourSource<V, D::Gradient> for Wall
             weight: self.weight[k],
             grad: Default::default(),
         };
-        (nb, self.ddt.diffused_density(self.rho[k], self.pos[k].vertical()))
+        (
+            nb,
+            self.ddt
+                .diffused_density(self.rho[k], V::Real::from_f64(self.pos[k].vertical())),
+        )
     }
 }
 
@@ -408,7 +412,7 @@ fn diffused_densities<V: Vector, D: DensityDiffusion<V>>(
         .par_iter_mut()
         .zip(fluid.rho[..n].par_iter().zip(fluid.pos[..n].par_iter()))
         .with_min_len(MIN_CHUNK)
-        .for_each(|(d, (&rho, x))| *d = ddt.diffused_density(rho, x.vertical()));
+        .for_each(|(d, (&rho, x))| *d = ddt.diffused_density(rho, V::Real::from_f64(x.vertical())));
 }
 
 /// The diffusion pre-pass (renormalised density gradients, docs/theory.md section 6) over the

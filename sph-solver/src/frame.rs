@@ -177,13 +177,14 @@ impl<V: Vector> Frame for LiveFrame<'_, V> {
     }
     fn fill_vector(&self, which: FrameVector, start: usize, out: &mut [[f64; 3]]) {
         let (f, w) = (&self.core.fluid, &self.core.walls);
-        let (fv, wv) = match which {
-            FrameVector::Position => (&f.pos, &w.pos),
-            FrameVector::Velocity => (&f.vel, &w.vel),
-        };
-        self.each(start, out.len(), |i, fluid, k| {
-            out[i] = if fluid { fv[k] } else { wv[k] }.to_xyz();
-        });
+        match which {
+            FrameVector::Position => self.each(start, out.len(), |i, fluid, k| {
+                out[i] = if fluid { f.pos[k] } else { w.pos[k] }.to_xyz();
+            }),
+            FrameVector::Velocity => self.each(start, out.len(), |i, fluid, k| {
+                out[i] = if fluid { f.vel[k] } else { w.vel[k] }.to_xyz();
+            }),
+        }
     }
     fn fill_scalar(&self, which: FrameScalar, start: usize, out: &mut [f64]) {
         if which == FrameScalar::KernelSum {

@@ -21,7 +21,7 @@ impl<V: Vector> Core<V> {
     /// `rho~ = sum_b m_b W(|x - x_b|)` over the active fluid and, where the wall model has
     /// wall particles, the walls, at the point `x` (a particle's own position includes its
     /// self term). Reads the cell grids of the last sort (the state after a step).
-    pub fn kernel_sum_density_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V) -> V::Real {
+    pub fn kernel_sum_density_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V::Position) -> V::Real {
         let fluid = &self.fluid;
         let m = self.params.mass;
         let fluid_sum = self.fluid_grid.fold_neighbors(

@@ -54,7 +54,7 @@ pub(crate) fn apply<V: Vector>(fluid: &mut FluidParticles<V>, push: &[Option<V>]
         .for_each(|(a, (x, v))| {
             if let Some(p) = push[a] {
                 *v = v0[a] + p;
-                *x = x0[a] + *v * dt;
+                *x = x0[a] + (*v * dt).to_position();
             }
         });
 }

@@ -24,6 +24,11 @@ use std::sync::OnceLock;
 /// buffers stay in the L1 cache (2D: about 20 neighbours a particle, 3D about 100).
 pub(crate) const BLOCK: usize = 64;
 
+/// The multiple of pairs a block's terms are computed for ([`PairBlock::compute`]): two vector
+/// iterations of eight `f32` lanes, four of four `f64` lanes; [`BLOCK`] is a multiple of it.
+const PAD: usize = 16;
+const _: () = assert!(BLOCK % PAD == 0);
+
 /// The instruction set the pair arithmetic runs with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Isa {
@@ -71,29 +76,30 @@ impl Isa {
     }
 }
 
-/// `r2[j] = |x - row[j]|^2` for a row of at most [`BLOCK`] positions, in lanes.
+/// `r2[j] = |x - row[j]|^2` for a row of at most [`BLOCK`] positions, in lanes: the difference
+/// of the positions (double precision), then its square in `V`'s precision.
 #[inline(always)]
-fn distances<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V], isa: Isa) {
+fn distances<V: Vector>(r2: &mut [V::Real; BLOCK], x: V::Position, row: &[V::Position], isa: Isa) {
     match isa {
-        Isa::Baseline => distances_lanes(r2, x, row),
+        Isa::Baseline => distances_lanes::<V>(r2, x, row),
         // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA.
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx2 => unsafe { distances_avx2(r2, x, row) },
+        Isa::Avx2 => unsafe { distances_avx2::<V>(r2, x, row) },
     }
 }
 
 /// [`distances_lanes`] compiled for AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn distances_avx2<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V]) {
-    distances_lanes(r2, x, row)
+unsafe fn distances_avx2<V: Vector>(r2: &mut [V::Real; BLOCK], x: V::Position, row: &[V::Position]) {
+    distances_lanes::<V>(r2, x, row)
 }
 
 /// The loop of [`distances`].
 #[inline(always)]
-fn distances_lanes<V: Vector>(r2: &mut [V::Real; BLOCK], x: V, row: &[V]) {
+fn distances_lanes<V: Vector>(r2: &mut [V::Real; BLOCK], x: V::Position, row: &[V::Position]) {
     for (d2, &xj) in r2.iter_mut().zip(row) {
-        *d2 = (x - xj).length_squared();
+        *d2 = V::from_position(x - xj).length_squared();
     }
 }
 
@@ -191,8 +197,8 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     pub fn offer_row<F>(
         &mut self,
         mut sums: PairSums<V>,
-        x: V,
-        row: &[V],
+        x: V::Position,
+        row: &[V::Position],
         start: usize,
         cutoff2: V::Real,
         skip: usize,
@@ -203,7 +209,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         F: FnMut(&mut Self, PairSums<V>) -> PairSums<V>,
     {
         for (c, chunk) in row.chunks(BLOCK).enumerate() {
-            distances(&mut self.candidate_r2, x, chunk, isa);
+            distances::<V>(&mut self.candidate_r2, x, chunk, isa);
             let first = start + c * BLOCK;
             // the block's end in a register: through `self.len` each candidate would wait for
             // the previous one's store
@@ -226,9 +232,9 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     /// The offsets `x - x_b` and their squares for the block's neighbours `b`, from the sorted
     /// `positions` (the block was filled by [`PairBlock::offer_row`]).
     #[inline(always)]
-    pub fn fill_offsets(&mut self, x: V, positions: &[V]) {
+    pub fn fill_offsets(&mut self, x: V::Position, positions: &[V::Position]) {
         for i in 0..self.len {
-            let r_ab = x - positions[self.idx[i] as usize];
+            let r_ab = V::from_position(x - positions[self.idx[i] as usize]);
             put(&mut self.r, i, r_ab);
             self.r2[i] = r_ab.length_squared();
         }
@@ -337,7 +343,12 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         D: DensityDiffusion<V, Gradient = G>,
         Vi: Viscosity<V>,
     {
-        let len = self.len.min(BLOCK);
+        // a whole number of vector iterations: the entries past `len` hold an earlier block's
+        // pairs (or the zeros of a new block), whose terms are computed and never summed, so the
+        // pairs' own lanes are the same and the scalar epilogue the compiler adds for a short
+        // trip count (most of a 2D particle's 20 to 30 pairs with 8 `f32` lanes unrolled twice)
+        // does not run
+        let len = self.len.next_multiple_of(PAD).min(BLOCK);
         for i in 0..len {
             let b = Neighbour {
                 vel: V::from_fn(|d| self.vel[d][i]),

@@ -38,9 +38,9 @@ pub struct Params<V: Vector> {
     /// Upper density limit.
     pub rho_max: V::Real,
     /// Fluid particles leaving the box `[domain_min, domain_max]` are excluded.
-    pub domain_min: V,
+    pub domain_min: V::Position,
     /// Upper corner of the domain.
-    pub domain_max: V,
+    pub domain_max: V::Position,
     /// The integrator.
     pub integrator: Integrator,
     /// Verlet: an Euler step every this many steps (40 in DualSPHysics).

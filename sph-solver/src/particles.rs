@@ -6,8 +6,8 @@ use sph_kernels::{Real, Vector};
 /// cell; excluded particles follow and are never touched again.
 #[derive(Clone, Debug, Default)]
 pub struct FluidParticles<V: Vector> {
-    /// Positions `r`.
-    pub pos: Vec<V>,
+    /// Positions `r`, in double precision whatever the arithmetic's ([`Vector::Position`]).
+    pub pos: Vec<V::Position>,
     /// Velocities `v`.
     pub vel: Vec<V>,
     /// Densities `rho`.
@@ -23,7 +23,7 @@ pub struct FluidParticles<V: Vector> {
     /// Density rates `drho/dt` of the last force evaluation (continuity plus diffusion).
     pub drho: Vec<V::Real>,
     /// Saved positions (symplectic: level n).
-    pub pos_saved: Vec<V>,
+    pub pos_saved: Vec<V::Position>,
     /// Saved velocities (symplectic: level n; Verlet: level n-1).
     pub vel_saved: Vec<V>,
     /// Saved densities (symplectic: level n; Verlet: level n-1).
@@ -34,7 +34,7 @@ pub struct FluidParticles<V: Vector> {
 
 impl<V: Vector> FluidParticles<V> {
     /// Fluid particles at rest-or-moving initial state.
-    pub fn new(pos: Vec<V>, vel: Vec<V>, rho: Vec<V::Real>) -> Self {
+    pub fn new(pos: Vec<V::Position>, vel: Vec<V>, rho: Vec<V::Real>) -> Self {
         let n = pos.len();
         Self {
             press: vec![Default::default(); n],
@@ -71,8 +71,8 @@ impl<V: Vector> FluidParticles<V> {
 /// `pos0`, and `normal0` with mDBC, with moving walls only ([`WallParticles::enable_motion`]).
 #[derive(Clone, Debug, Default)]
 pub struct WallParticles<V: Vector> {
-    /// Positions.
-    pub pos: Vec<V>,
+    /// Positions (double precision, as the fluid's).
+    pub pos: Vec<V::Position>,
     /// Velocities the fluid sees.
     pub vel: Vec<V>,
     /// Densities.
@@ -90,7 +90,7 @@ pub struct WallParticles<V: Vector> {
     /// The walls' own (prescribed) velocity; zero for fixed walls; empty for fixed DBC walls.
     pub wall_vel: Vec<V>,
     /// Positions as built (`t = 0` of the motion laws); empty for fixed walls.
-    pub pos0: Vec<V>,
+    pub pos0: Vec<V::Position>,
     /// Ghost vectors as built; empty for fixed walls and without mDBC.
     pub normal0: Vec<V>,
     /// The wall group of each particle (index into the case's wall groups).
@@ -106,7 +106,7 @@ pub struct WallParticles<V: Vector> {
 impl<V: Vector> WallParticles<V> {
     /// Wall particles at rest with density `rho`; ids start at `first_id`; without ghost vectors
     /// or motion.
-    pub fn new(pos: Vec<V>, rho: Vec<V::Real>, first_id: u32) -> Self {
+    pub fn new(pos: Vec<V::Position>, rho: Vec<V::Real>, first_id: u32) -> Self {
         let n = pos.len();
         Self {
             vel: vec![V::ZERO; n],

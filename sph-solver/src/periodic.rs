@@ -9,7 +9,7 @@
 
 use crate::error::SolverError;
 use crate::solver_core::Core;
-use sph_kernels::{Real, Vector};
+use sph_kernels::Vector;
 
 impl<V: Vector> Core<V> {
     /// Makes each `(axis, lo, hi)` periodic with period `[lo, hi)`: the domain along the axis
@@ -21,16 +21,14 @@ impl<V: Vector> Core<V> {
         let (step, time) = (self.step, self.time);
         let grid_error = |source| SolverError::Grid { step, time, source };
         for &(axis, lo, hi) in axes {
-            let (lo_r, hi_r) = (V::Real::from_f64(lo), V::Real::from_f64(hi));
-            self.fluid_grid
-                .set_periodic(axis, lo_r, hi_r)
-                .map_err(grid_error)?;
-            self.wall_grid
-                .set_periodic(axis, lo_r, hi_r)
-                .map_err(grid_error)?;
+            self.fluid_grid.set_periodic(axis, lo, hi).map_err(grid_error)?;
+            self.wall_grid.set_periodic(axis, lo, hi).map_err(grid_error)?;
             let (dmin, dmax) = (self.params.domain_min, self.params.domain_max);
-            self.params.domain_min = V::from_fn(|d| if d == axis { lo_r } else { dmin.get(d) });
-            self.params.domain_max = V::from_fn(|d| if d == axis { hi_r } else { dmax.get(d) });
+            let corner = |c: V::Position, v: f64| {
+                <V::Position as Vector>::from_fn(|d| if d == axis { v } else { c.get(d) })
+            };
+            self.params.domain_min = corner(dmin, lo);
+            self.params.domain_max = corner(dmax, hi);
         }
         let (lo, hi) = (self.params.domain_min, self.params.domain_max);
         self.fluid_grid.reserve(lo, hi, self.fluid.len());

@@ -9,7 +9,7 @@ use crate::terms::Terms;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{Kernel, KernelFn, Vector};
+use sph_kernels::{Kernel, KernelFn, Real, Vector};
 
 /// A weakly-compressible SPH solver for one combination of kernel `K`, density diffusion `D`,
 /// wall model `B` and viscosity `Vi` in the dimension of `V`.
@@ -79,30 +79,31 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
 
     /// The combination as a checkpoint records it, e.g.
     /// `2D WendlandC2 Fourtakas DBC artificial true` (the last word: gravity is part of every
-    /// force loop).
+    /// force loop), followed by ` single` in single precision.
     pub fn combination(&self) -> String {
         format!(
-            "{}D {} {} {} {} true",
+            "{}D {} {} {} {} true{}",
             V::DIM,
             K::NAME,
             D::NAME,
             self.terms.wall_model.name(),
-            Vi::NAME
+            Vi::NAME,
+            if <V::Real as Real>::SINGLE { " single" } else { "" }
         )
     }
 
     /// The kernel sum at `x` with this solver's kernel ([`Core::kernel_sum_at`]).
-    pub fn kernel_sum_at(&self, x: V) -> V::Real {
+    pub fn kernel_sum_at(&self, x: V::Position) -> V::Real {
         self.core.kernel_sum_at(&self.terms.kernel, x)
     }
 
     /// The pressure at `x` ([`Core::pressure_at`]).
-    pub fn pressure_at(&self, x: V) -> Option<V::Real> {
+    pub fn pressure_at(&self, x: V::Position) -> Option<V::Real> {
         self.core.pressure_at(&self.terms.kernel, x)
     }
 
     /// The velocity at `x` ([`Core::velocity_at`]).
-    pub fn velocity_at(&self, x: V) -> Option<V> {
+    pub fn velocity_at(&self, x: V::Position) -> Option<V> {
         self.core.velocity_at(&self.terms.kernel, x)
     }
 

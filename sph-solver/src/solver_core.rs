@@ -20,6 +20,9 @@ use sph_neighbors::{permute, CellGrid};
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Scratch<V: Vector> {
     pub vec: Vec<V>,
+    /// The positions' second buffer where `V` is not its own position type (single precision;
+    /// in double the vectors' buffers serve, [`Vector::as_positions`]).
+    pub pos: Vec<V::Position>,
     pub real: Vec<V::Real>,
     pub index: Vec<u32>,
     pub flag: Vec<bool>,
@@ -165,7 +168,7 @@ impl<V: Vector> Core<V> {
 
     /// The wall particles the terms see: all of them where the scene has a wall model, none
     /// otherwise.
-    pub(crate) fn wall_pos(&self) -> &[V] {
+    pub(crate) fn wall_pos(&self) -> &[V::Position] {
         if self.wall_traits.present {
             &self.walls.pos
         } else {
@@ -195,7 +198,11 @@ impl<V: Vector> Core<V> {
         sc.order.clear();
         sc.order.extend_from_slice(order);
         let order = &sc.order;
-        permute(order, &mut w.pos, &mut sc.vec);
+        let pos_scratch = V::as_positions(&mut sc.vec).unwrap_or(&mut sc.pos);
+        permute(order, &mut w.pos, pos_scratch);
+        if !w.pos0.is_empty() {
+            permute(order, &mut w.pos0, pos_scratch);
+        }
         permute(order, &mut w.vel, &mut sc.vec);
         permute(order, &mut w.rho, &mut sc.real);
         permute(order, &mut w.rho_saved, &mut sc.real);
@@ -203,13 +210,7 @@ impl<V: Vector> Core<V> {
         permute(order, &mut w.group, &mut sc.index);
         permute(order, &mut w.weight, &mut sc.real);
         // the arrays a scene does not use are empty (`WallParticles`)
-        for v in [
-            &mut w.normal,
-            &mut w.wall_vel,
-            &mut w.pos0,
-            &mut w.normal0,
-            &mut w.wall_acc,
-        ] {
+        for v in [&mut w.normal, &mut w.wall_vel, &mut w.normal0, &mut w.wall_acc] {
             if !v.is_empty() {
                 permute(order, v, &mut sc.vec);
             }
@@ -258,9 +259,12 @@ impl<V: Vector> Core<V> {
         // the accelerations and density rates are the second buffers: the sort comes after the
         // update that used them and before the force evaluation that overwrites them, so they
         // hold nothing then (24 + 8 B a particle that a scratch array would add)
-        permute(order, &mut f.pos, &mut f.acc);
+        // positions: through the accelerations too in double precision; in single through a
+        // buffer of their own (24 B a particle in 3D, where single saves 12 B in each vector)
+        let pos_scratch = V::as_positions(&mut f.acc).unwrap_or(&mut sc.pos);
+        permute(order, &mut f.pos, pos_scratch);
+        permute(order, &mut f.pos_saved, pos_scratch);
         permute(order, &mut f.vel, &mut f.acc);
-        permute(order, &mut f.pos_saved, &mut f.acc);
         permute(order, &mut f.vel_saved, &mut f.acc);
         permute(order, &mut f.rho, &mut f.drho);
         permute(order, &mut f.rho_saved, &mut f.drho);

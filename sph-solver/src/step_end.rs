@@ -81,7 +81,7 @@ impl<V: Vector> Core<V> {
             .zip(self.shift[..n].par_iter())
             .with_min_len(4096)
             .for_each(|(((x, v), rho), d)| {
-                *x += d.dr;
+                *x += d.dr.to_position();
                 if correct {
                     *v += d.dv;
                     *rho += d.drho;

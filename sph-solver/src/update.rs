@@ -44,7 +44,8 @@ pub(crate) fn symplectic_predict<V: Vector>(f: &mut FluidParticles<V>, half: V::
         .enumerate()
         .with_min_len(MIN_CHUNK)
         .for_each(|(a, ((x, v), rho))| {
-            *x += *v * half;
+            // the step's displacement in `V`'s precision, added to the position in double
+            *x += (*v * half).to_position();
             *v += acc[a] * half;
             *rho += drho[a] * half;
         });
@@ -65,7 +66,7 @@ pub(crate) fn symplectic_correct<V: Vector>(f: &mut FluidParticles<V>, dt: V::Re
         .with_min_len(MIN_CHUNK)
         .for_each(|(a, ((x, v), rho))| {
             let v_new = v0[a] + acc[a] * dt;
-            *x = x0[a] + (v0[a] + v_new) * half;
+            *x = x0[a] + ((v0[a] + v_new) * half).to_position();
             *v = v_new;
             let eps = -(drho[a] / *rho) * dt;
             *rho = r0[a] * (two - eps) / (two + eps);
@@ -112,7 +113,7 @@ pub(crate) fn verlet_update<V: Vector>(f: &mut FluidParticles<V>, dt: V::Real, e
         .enumerate()
         .with_min_len(MIN_CHUNK)
         .for_each(|(a, ((((x, v), rho), v_prev), rho_prev))| {
-            *x += *v * dt + acc[a] * half_dt2;
+            *x += (*v * dt + acc[a] * half_dt2).to_position();
             let (v_new, rho_new) = if euler {
                 (*v + acc[a] * dt, *rho + drho[a] * dt)
             } else {
@@ -169,7 +170,7 @@ pub(crate) fn damp<V: Vector>(f: &mut FluidParticles<V>, n: usize, zones: &[Damp
 }
 
 /// Brings positions that crossed a period's end back in at the other.
-pub(crate) fn wrap_periodic<V: Vector>(pos: &mut [V], grid: &CellGrid<V>) {
+pub(crate) fn wrap_periodic<V: Vector>(pos: &mut [V::Position], grid: &CellGrid<V>) {
     pos.par_iter_mut()
         .with_min_len(4096)
         .for_each(|x| *x = grid.wrap(*x));
@@ -206,7 +207,7 @@ pub(crate) fn place_walls<V: Vector>(
             let x0 = pos0[k].to_xyz();
             let at = pose.apply(x0);
             let vel = V::from_f64_slice(&pose.velocity_at(at));
-            *x = V::from_f64_slice(&at);
+            *x = <V::Position as Vector>::from_f64_slice(&at);
             *v = vel;
             *v_wall = vel;
             let v_lo = lo[g].velocity_at(lo[g].apply(x0));
@@ -229,7 +230,35 @@ pub(crate) fn place_walls<V: Vector>(
 
 #[cfg(test)]
 mod tests {
-    use super::place_walls;
+    use super::{place_walls, symplectic_correct, symplectic_predict};
+    use crate::particles::FluidParticles;
+    use glam::{DVec2, Vec2};
+
+    /// In single precision a position keeps the digits of each step's displacement: a particle
+    /// 10 m from the origin creeping at 1e-6 m/s moves 5e-11 m a half step of 5e-5 s, below
+    /// half an `f32` ulp of 10 (4.8e-7), which `f32` positions would drop every step; in `f64`
+    /// (docs/theory.md, "Precision") a thousand steps move it `1e3 x 1e-10` m to the rounding of
+    /// 10 in double (1.8e-15 m an addition).
+    #[test]
+    fn single_precision_positions_keep_small_steps() {
+        let x0 = DVec2::new(10.0, 10.0);
+        let v = Vec2::new(1e-6, -1e-6);
+        let mut f = FluidParticles::<Vec2>::new(vec![x0], vec![v], vec![1000.0]);
+        let dt = 1e-4f32;
+        for _ in 0..1000 {
+            symplectic_predict(&mut f, dt * 0.5);
+            symplectic_correct(&mut f, dt);
+        }
+        let moved = f.pos[0] - x0;
+        let want = DVec2::new(1e-7, -1e-7);
+        assert!((moved - want).length() < 1e-12, "moved {moved:?}, want {want:?}");
+        // the same steps in f32 positions lose them all
+        let mut x = x0.as_vec2();
+        for _ in 0..2000 {
+            x += v * (dt * 0.5);
+        }
+        assert_eq!(x, x0.as_vec2());
+    }
     use crate::particles::WallParticles;
     use glam::DVec3;
     use sph_boundary::motion::WallMotion;
@@ -254,7 +283,7 @@ mod tests {
             cycles: None,
         };
         let x0 = vec![DVec3::new(0.9, 0.0, 0.4), DVec3::new(-0.5, 0.0, 0.2)];
-        let mut w = WallParticles::new(x0, vec![1000.0; 2], 0);
+        let mut w = WallParticles::<DVec3>::new(x0, vec![1000.0; 2], 0);
         w.enable_motion();
         let motions = vec![Some(motion.clone())];
         let (now, lo, hi) = ([motion.pose(t)], [motion.pose(t - eps)], [motion.pose(t + eps)]);

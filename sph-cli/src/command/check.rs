@@ -1,6 +1,7 @@
 //! `sph check`: validate a case and print what a run of it would be.
 
 use super::fail;
+use crate::choices::PrecisionChoice;
 use crate::limits::{load_case_with, LimitArgs};
 use sph_run::run_folder::refuse_output_over_input;
 use std::path::PathBuf;
@@ -17,6 +18,9 @@ pub struct CheckArgs {
     normals: Option<PathBuf>,
     #[command(flatten)]
     limits: LimitArgs,
+    /// The precision of the arithmetic, instead of the case's `precision`.
+    #[arg(long)]
+    precision: Option<PrecisionChoice>,
 }
 
 /// Checks the case and prints its report (and writes the normals when asked).
@@ -25,6 +29,7 @@ pub fn check(args: CheckArgs) -> ExitCode {
         case,
         normals,
         limits,
+        precision,
     } = args;
     if let Some(path) = &normals {
         let ghosts = sph_run::output::ghosts_path(path);
@@ -37,7 +42,7 @@ pub fn check(args: CheckArgs) -> ExitCode {
             }
         }
     }
-    let setup = match load_case_with(&case, &limits, None) {
+    let setup = match load_case_with(&case, &limits, None, precision.map(|p| p.0)) {
         Ok((_, s)) => s,
         Err(e) => return fail(&e),
     };

@@ -1,7 +1,7 @@
 //! `sph still-water`: still water held under every density diffusion scheme, compared.
 
 use super::fail;
-use crate::choices::parse_schemes;
+use crate::choices::{parse_schemes, PrecisionChoice};
 use crate::threads::set_threads;
 use sph_studies::study::still_water::{self, StillWaterOptions};
 use std::path::PathBuf;
@@ -19,6 +19,9 @@ pub struct StillWaterArgs {
     /// Particle spacing (m), instead of the case's.
     #[arg(long)]
     dp: Option<f64>,
+    /// The precision of the arithmetic, instead of the case's `precision`.
+    #[arg(long)]
+    precision: Option<PrecisionChoice>,
     /// Time between samples (s; default: end time / 300).
     #[arg(long)]
     sample: Option<f64>,
@@ -67,6 +70,7 @@ pub fn still_water(args: StillWaterArgs) -> ExitCode {
         case: args.case,
         end: args.end,
         dp: args.dp,
+        precision: args.precision.map(|p| p.0),
         sample_interval,
         schemes,
         out_dir: args.out,

@@ -1,7 +1,7 @@
 //! The neighbour query of a grid with periodic axes: the cell window wraps around each period
 //! and displacements are minimum images.
 
-use sph_kernels::{Real, Vector};
+use sph_kernels::Vector;
 
 use super::CellGrid;
 use crate::periodic::wrapped_window;
@@ -22,18 +22,18 @@ impl<V: Vector> CellGrid<V> {
     /// closure made the non-periodic loop too large for the closure to be inlined there, and
     /// every non-periodic pair paid a call (+23 % instructions per step on the coarse dam break).
     #[inline(never)]
-    pub(super) fn for_each_neighbor_periodic<F>(&self, x: V, positions: &[V], mut f: F)
+    pub(super) fn for_each_neighbor_periodic<F>(&self, x: V::Position, positions: &[V::Position], mut f: F)
     where
         F: FnMut(usize, V, V::Real),
     {
         const EMPTY: (isize, isize) = (1, 0);
-        let support2 = self.cell_size * self.cell_size;
+        let support2 = self.cutoff_squared();
         let x = self.wrap(x);
         let mut window = [[(0isize, 0isize), EMPTY]; 3];
         // the minimum image per axis: `L` and `L / 2`; an infinite `L / 2` on the other axes
         // leaves their components as they are, with no test of which axes are periodic per pair
-        let mut len = [V::Real::ZERO; 3];
-        let mut half = [V::Real::from_f64(f64::INFINITY); 3];
+        let mut len = [0.0; 3];
+        let mut half = [f64::INFINITY; 3];
         for (d, w) in window.iter_mut().enumerate().take(V::DIM) {
             let n = self.dims[d];
             let xd = x.get(d);
@@ -45,16 +45,14 @@ impl<V: Vector> CellGrid<V> {
                         return;
                     }
                     // `x` is in the period, so 0 <= c <= n
-                    let c = ((xd - p.lo) * p.inv).to_f64();
+                    let c = (xd - p.lo) * p.inv;
                     let slack = 1.0 + 16.0 * f64::EPSILON * (n as f64 + 1.0);
                     *w = wrapped_window(c, slack, n);
                 }
                 None => {
                     // as in the non-periodic query
                     let n = n as isize;
-                    let c = ((xd - self.origin.get(d)) * self.inv_cell)
-                        .to_f64()
-                        .clamp(-4.0, n as f64 + 4.0);
+                    let c = ((xd - self.origin.get(d)) * self.inv_cell).clamp(-4.0, n as f64 + 4.0);
                     let slack = 1.0 + 8.0 * f64::EPSILON * (c.abs() + 1.0);
                     let lo = ((c - slack).floor() as isize).max(0);
                     let hi = ((c + slack).floor() as isize).min(n - 1);
@@ -78,7 +76,7 @@ impl<V: Vector> CellGrid<V> {
                             let start = self.cell_start[row + xa as usize] as usize;
                             let end = self.cell_start[row + xb as usize + 1] as usize;
                             for (j, &xj) in positions[start..end].iter().enumerate() {
-                                let r = min_image(x - xj, len, half);
+                                let r = V::from_position(min_image(x - xj, len, half));
                                 let r2 = r.length_squared();
                                 if r2 < support2 {
                                     f(start + j, r, r2);
@@ -96,16 +94,16 @@ impl<V: Vector> CellGrid<V> {
     /// [`CellGrid::displacement`] on a grid with periodic axes: the query's minimum image of
     /// `wrap(x) - x_j`, with its per-axis `L` and `L / 2`. Never inlined, as the query.
     #[inline(never)]
-    pub(super) fn displacement_periodic(&self, x: V, xj: V) -> V {
-        let mut len = [V::Real::ZERO; 3];
-        let mut half = [V::Real::from_f64(f64::INFINITY); 3];
+    pub(super) fn displacement_periodic(&self, x: V::Position, xj: V::Position) -> V {
+        let mut len = [0.0; 3];
+        let mut half = [f64::INFINITY; 3];
         for d in 0..V::DIM {
             if let Some(p) = &self.periodic[d] {
                 len[d] = p.len;
                 half[d] = p.half;
             }
         }
-        min_image(self.wrap(x) - xj, len, half)
+        V::from_position(min_image(self.wrap(x) - xj, len, half))
     }
 }
 
@@ -114,8 +112,8 @@ impl<V: Vector> CellGrid<V> {
 /// (`half = inf` on a non-periodic axis). Within the support there is at most one image when
 /// `L >= 3 cell_size`, and it is this one, since `cell_size <= L / 3 < L / 2`.
 #[inline(always)]
-fn min_image<V: Vector>(r: V, len: [V::Real; 3], half: [V::Real; 3]) -> V {
-    V::from_fn(|d| {
+fn min_image<P: Vector<Real = f64>>(r: P, len: [f64; 3], half: [f64; 3]) -> P {
+    P::from_fn(|d| {
         let v = r.get(d);
         if v > half[d] {
             v - len[d]

@@ -9,7 +9,7 @@ use sph_neighbors::CellGrid;
 
 /// Folds a running hash of the sequence `(j, r^2)` over `x`'s neighbours and compares it, and
 /// the count, with the same hash over `hits`, what `for_each_neighbor` yielded for `x`.
-pub fn fold_agrees_with<V: Vector<Real = f64>>(
+pub fn fold_agrees_with<V: Vector<Real = f64, Position = V>>(
     grid: &CellGrid<V>,
     sorted: &[V],
     x: V,

@@ -46,6 +46,10 @@ pub struct Manifest {
     pub end: f64,
     /// Simulated time between checkpoints (s), `None` without `--checkpoint-every`.
     pub checkpoint_every: Option<f64>,
+    /// The precision `--precision` asked for instead of the case's (`None`: the case's own),
+    /// which a resume keeps.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub precision: Option<sph_solver::case::Precision>,
     /// The case file's text, verbatim.
     pub case_text: String,
 }
@@ -62,6 +66,7 @@ impl Manifest {
             case_hash: hash_label(fnv1a64(case_text.as_bytes())),
             end,
             checkpoint_every,
+            precision: None,
             case_text: case_text.to_string(),
         }
     }

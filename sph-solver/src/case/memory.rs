@@ -1,10 +1,10 @@
 //! The memory a case's run needs, estimated from its particle count before anything is built,
 //! and the memory the machine has for it.
 
-use super::DdtScheme;
+use super::{DdtScheme, Precision};
 
-/// Bytes per particle of the solver's arrays (`sph-solver/src/particles.rs`, `solver.rs`),
-/// with `V` a vector of `dim` `f64` (`8 dim` bytes):
+/// Bytes per particle of the solver's arrays (`sph-solver/src/particles.rs`, `solver.rs`) in
+/// double precision, with `V` a vector of `dim` `f64` (`8 dim` bytes):
 /// - the particle itself, taken as a wall particle's, the larger: position, velocity, ghost
 ///   vector, wall velocity and acceleration, built position and ghost vector (`7 V`), density,
 ///   pressure, density rate, saved density, weight (`5 x 8`), id and group (`2 x 4`): 216 B in
@@ -24,10 +24,21 @@ use super::DdtScheme;
 /// the process's own 10 MB (program and threads) are 37 B a particle; a wall particle carries
 /// the ghost vectors and the walls' own motion only with mDBC or moving walls, so the count
 /// above is the largest.
-pub fn state_bytes(dim: usize) -> f64 {
-    let v = 8.0 * dim as f64;
-    let particle = 7.0 * v + 5.0 * 8.0 + 2.0 * 4.0;
-    let beside = 3.0 * v + 2.0 * 8.0 + 9.0;
+///
+/// In single precision the vectors are `4 dim` bytes and the reals 4, except the positions
+/// (`x`, and a wall's built `x_0`), which stay `8 dim`; beside each fluid particle the sort
+/// then keeps a positions' buffer of its own (`8 dim`: in double the accelerations serve):
+/// 229 B in 3D, 173 B in 2D.
+pub fn state_bytes(dim: usize, precision: Precision) -> f64 {
+    let d = dim as f64;
+    let (v, real) = match precision {
+        Precision::Double => (8.0 * d, 8.0),
+        Precision::Single => (4.0 * d, 4.0),
+    };
+    let x = 8.0 * d;
+    let sort_positions = if precision == Precision::Single { x } else { 0.0 };
+    let particle = 2.0 * x + 5.0 * v + 5.0 * real + 2.0 * 4.0;
+    let beside = 3.0 * v + 2.0 * real + 9.0 + sort_positions;
     let grid = 8.0;
     let frame = 8.0;
     particle + beside + grid + frame
@@ -50,8 +61,14 @@ pub fn neighbour_list_bytes(dim: usize, scheme: DdtScheme, support_over_dp: f64)
 /// The estimated bytes of a run of `count` particles: `count` times [`state_bytes`] plus
 /// [`neighbour_list_bytes`] (the list counted for every particle, walls too: an upper bound).
 /// `support_over_dp` is the kernel support `2h` over `dp`.
-pub fn estimated_bytes(count: f64, dim: usize, scheme: DdtScheme, support_over_dp: f64) -> f64 {
-    count * (state_bytes(dim) + neighbour_list_bytes(dim, scheme, support_over_dp))
+pub fn estimated_bytes(
+    count: f64,
+    dim: usize,
+    precision: Precision,
+    scheme: DdtScheme,
+    support_over_dp: f64,
+) -> f64 {
+    count * (state_bytes(dim, precision) + neighbour_list_bytes(dim, scheme, support_over_dp))
 }
 
 /// Why `bytes` do not fit in `available` (`None`: unknown, no check), else `None`.
@@ -102,11 +119,14 @@ pub fn format_count(n: f64) -> String {
 mod tests {
     use super::*;
 
-    /// The parts of the documentation: 216 + 97 + 8 + 8 B in 3D, 160 + 73 + 8 + 8 in 2D.
+    /// The parts of the documentation: 216 + 97 + 8 + 8 B in 3D, 160 + 73 + 8 + 8 in 2D; in
+    /// single precision 136 + 77 + 8 + 8 and 100 + 57 + 8 + 8.
     #[test]
     fn state_bytes_are_the_documented_sums() {
-        assert_eq!(state_bytes(3), 329.0);
-        assert_eq!(state_bytes(2), 249.0);
+        assert_eq!(state_bytes(3, Precision::Double), 329.0);
+        assert_eq!(state_bytes(2, Precision::Double), 249.0);
+        assert_eq!(state_bytes(3, Precision::Single), 229.0);
+        assert_eq!(state_bytes(2, Precision::Single), 173.0);
     }
 
     /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B); none in
@@ -128,7 +148,7 @@ mod tests {
     /// 8 GB available, accepted with 9 GB, unchecked when the memory is unknown.
     #[test]
     fn shortfall_compares_with_the_available_memory() {
-        let bytes = estimated_bytes(2e7, 2, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
+        let bytes = estimated_bytes(2e7, 2, Precision::Double, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
         assert_eq!(bytes, 2e7 * (249.0 + 168.0));
         let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.3 GB do not fit in 8");
         assert!(why.contains("8.340 GB") && why.contains("8.000 GB"), "{why}");

@@ -43,6 +43,9 @@ pub struct Case {
     /// Time integrator (default `Symplectic`).
     #[serde(default)]
     pub integrator: Integrator,
+    /// The precision of the arithmetic (default `Double`; docs/theory.md, "Precision").
+    #[serde(default)]
+    pub precision: Precision,
     /// End time, output interval, Courant number.
     pub time: TimeSettings,
     /// Fluid and walls, built by the program.
@@ -176,6 +179,18 @@ pub enum SoundSpeed {
         #[serde(default)]
         depth: Option<f64>,
     },
+}
+
+/// The precision of the solver's arithmetic. Positions are held in double precision in both,
+/// so a long run keeps the digits each step adds to them (docs/theory.md, "Precision").
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq, Eq, Default)]
+pub enum Precision {
+    /// Every value in `f64`.
+    #[default]
+    Double,
+    /// Velocities, densities, pressures and every pair term in `f32`; positions in `f64`, and a
+    /// pair's offset `x_a - x_b` taken in `f64` before it is rounded to `f32`.
+    Single,
 }
 
 /// Kernel choice.

@@ -19,7 +19,7 @@ pub(super) fn check_size(
     let Some(biggest) = items.iter().max_by(|a, b| a.count.total_cmp(&b.count)) else {
         return Ok(());
     };
-    let bytes = memory::estimated_bytes(total, dim, case.ddt.scheme, 2.0 * h / dp);
+    let bytes = memory::estimated_bytes(total, dim, case.precision, case.ddt.scheme, 2.0 * h / dp);
     let size = format!(
         "the case would build {} particles ({} of them in this item) at dp = {dp} m, about {} of memory",
         memory::format_count(total),

@@ -3,7 +3,7 @@
 //! count before allocating, so no byte string makes it allocate more than the solver holds.
 
 use super::CheckpointError;
-use sph_kernels::Vector;
+use sph_kernels::{Real, Vector};
 
 /// Appends values to a checkpoint.
 pub(super) struct Writer<'a>(pub &'a mut Vec<u8>);
@@ -25,17 +25,19 @@ impl Writer<'_> {
         self.u64(s.len() as u64);
         self.0.extend_from_slice(s.as_bytes());
     }
-    pub fn reals(&mut self, v: &[f64]) {
+    /// Scalars of either precision, each as the `f64` it converts to exactly (so a checkpoint
+    /// reads the same in both, and a single-precision value comes back with its bits).
+    pub fn reals<R: Real>(&mut self, v: &[R]) {
         self.u64(v.len() as u64);
         for &x in v {
-            self.f64(x);
+            self.f64(x.to_f64());
         }
     }
-    pub fn vectors<V: Vector<Real = f64>>(&mut self, v: &[V]) {
+    pub fn vectors<V: Vector>(&mut self, v: &[V]) {
         self.u64(v.len() as u64);
         for x in v {
             for d in 0..V::DIM {
-                self.f64(x.get(d));
+                self.f64(x.get(d).to_f64());
             }
         }
     }
@@ -111,11 +113,11 @@ impl<'a> Reader<'a> {
         let n = usize::try_from(self.u64()?).map_err(|_| CheckpointError::Corrupt("length overflow"))?;
         String::from_utf8(self.take(n)?.to_vec()).map_err(|_| CheckpointError::Corrupt("text"))
     }
-    pub fn reals(&mut self, n: usize, what: &'static str) -> Read<Vec<f64>> {
+    pub fn reals<R: Real>(&mut self, n: usize, what: &'static str) -> Read<Vec<R>> {
         let n = self.len(n, what)?;
-        (0..n).map(|_| self.f64()).collect()
+        (0..n).map(|_| Ok(R::from_f64(self.f64()?))).collect()
     }
-    pub fn vectors<V: Vector<Real = f64>>(&mut self, n: usize, what: &'static str) -> Read<Vec<V>> {
+    pub fn vectors<V: Vector>(&mut self, n: usize, what: &'static str) -> Read<Vec<V>> {
         let n = self.len(n, what)?;
         (0..n)
             .map(|_| {

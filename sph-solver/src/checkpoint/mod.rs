@@ -16,7 +16,7 @@
 use crate::solver_core::Core;
 use codec::{Reader, Writer};
 use saved::Saved;
-use sph_kernels::Vector;
+use sph_kernels::{Real, Vector};
 
 mod codec;
 mod saved;
@@ -71,12 +71,12 @@ fn at(index: &Option<usize>) -> String {
     index.map_or(String::new(), |i| format!("[{i}]"))
 }
 
-impl<V: Vector<Real = f64>> Core<V> {
+impl<V: Vector> Core<V> {
     /// The checkpoint's identity: the solver combination `combo` (see
     /// [`Solver::combination`](crate::Solver::combination)) and the constants `dp, h, c0, mass`.
     pub(super) fn fingerprint(&self, combo: &str) -> (String, [f64; 4]) {
         let p = &self.params;
-        (combo.to_string(), [p.dp, p.h, p.c0, p.mass])
+        (combo.to_string(), [p.dp, p.h, p.c0, p.mass].map(|c| c.to_f64()))
     }
 
     /// Appends the state to `out` (see the module documentation for what it holds).
@@ -113,7 +113,7 @@ impl<V: Vector<Real = f64>> Core<V> {
                 expected: combo,
             });
         }
-        let c = r.reals(4, "the number of constants")?;
+        let c: Vec<f64> = r.reals(4, "the number of constants")?;
         if c != constants {
             return Err(CheckpointError::Mismatch {
                 what: "(dp, h, c0, mass)",

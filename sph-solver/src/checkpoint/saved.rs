@@ -6,17 +6,17 @@ use super::codec::{Reader, Writer};
 use super::CheckpointError;
 use crate::particles::WallParticles;
 use crate::solver_core::Core;
-use sph_kernels::Vector;
+use sph_kernels::{Real, Vector};
 
 /// Everything [`Core::save_state`] writes after the header, field by field. The counts are kept
 /// as written (`u64`), and the symplectic step limit as its flag and value, so the checks see
 /// exactly what the bytes say.
 #[derive(Clone, Debug)]
-pub(super) struct Saved<V: Vector<Real = f64>> {
+pub(super) struct Saved<V: Vector> {
     pub time: f64,
     pub step: u64,
     /// `(flag, value)`: flag 1 with the limit, or 0 with 0.0.
-    pub dt_limit: (u32, f64),
+    pub dt_limit: (u32, V::Real),
     pub verlet_count: u32,
     pub last_dt: f64,
     pub n_excluded_density: u64,
@@ -28,28 +28,28 @@ pub(super) struct Saved<V: Vector<Real = f64>> {
 
 /// The fluid arrays of a [`Saved`] state.
 #[derive(Clone, Debug)]
-pub(super) struct SavedFluid<V: Vector<Real = f64>> {
-    pub pos: Vec<V>,
+pub(super) struct SavedFluid<V: Vector> {
+    pub pos: Vec<V::Position>,
     pub vel: Vec<V>,
-    pub rho: Vec<f64>,
+    pub rho: Vec<V::Real>,
     pub id: Vec<u32>,
     pub excluded: Vec<bool>,
-    pub pos_saved: Vec<V>,
+    pub pos_saved: Vec<V::Position>,
     pub vel_saved: Vec<V>,
-    pub rho_saved: Vec<f64>,
+    pub rho_saved: Vec<V::Real>,
 }
 
 /// The wall arrays of a [`Saved`] state.
 #[derive(Clone, Debug)]
-pub(super) struct SavedWalls<V: Vector<Real = f64>> {
-    pub pos: Vec<V>,
+pub(super) struct SavedWalls<V: Vector> {
+    pub pos: Vec<V::Position>,
     pub vel: Vec<V>,
-    pub rho: Vec<f64>,
-    pub rho_saved: Vec<f64>,
+    pub rho: Vec<V::Real>,
+    pub rho_saved: Vec<V::Real>,
     pub id: Vec<u32>,
     pub normal: Vec<V>,
     pub wall_vel: Vec<V>,
-    pub pos0: Vec<V>,
+    pub pos0: Vec<V::Position>,
     pub normal0: Vec<V>,
     pub group: Vec<u32>,
     pub wall_acc: Vec<V>,
@@ -58,7 +58,7 @@ pub(super) struct SavedWalls<V: Vector<Real = f64>> {
 const FLUID: &str = "the number of fluid particles";
 const WALLS: &str = "the number of wall particles";
 
-impl<V: Vector<Real = f64>> Saved<V> {
+impl<V: Vector> Saved<V> {
     /// Reads the state from `r` for a solver of `n_fluid` fluid particles and the wall particles
     /// `walls` (each array of the walls' length, or empty where the solver's is: the arrays a
     /// scene does not use, see [`WallParticles`]); an array of another length is a
@@ -72,7 +72,7 @@ impl<V: Vector<Real = f64>> Saved<V> {
         Ok(Self {
             time: r.f64()?,
             step: r.u64()?,
-            dt_limit: (r.u32()?, r.f64()?),
+            dt_limit: (r.u32()?, V::Real::from_f64(r.f64()?)),
             verlet_count: r.u32()?,
             last_dt: r.f64()?,
             n_excluded_density: r.u64()?,
@@ -109,7 +109,7 @@ impl<V: Vector<Real = f64>> Saved<V> {
         w.f64(self.time);
         w.u64(self.step);
         w.u32(self.dt_limit.0);
-        w.f64(self.dt_limit.1);
+        w.f64(self.dt_limit.1.to_f64());
         w.u32(self.verlet_count);
         w.f64(self.last_dt);
         w.u64(self.n_excluded_density);
@@ -144,7 +144,7 @@ impl<V: Vector<Real = f64>> Saved<V> {
         Self {
             time: s.time,
             step: s.step,
-            dt_limit: s.dt_limit.map_or((0, 0.0), |dt| (1, dt)),
+            dt_limit: s.dt_limit.map_or((0, V::Real::ZERO), |dt| (1, dt)),
             verlet_count: s.verlet_count,
             last_dt: s.last_dt,
             n_excluded_density: s.n_excluded_density as u64,

@@ -21,7 +21,7 @@
 use super::saved::Saved;
 use super::CheckpointError;
 use crate::solver_core::Core;
-use sph_kernels::Vector;
+use sph_kernels::{Real, Vector};
 use std::fmt::Display;
 
 type Check = Result<(), CheckpointError>;
@@ -52,7 +52,7 @@ fn count(n: usize, thing: &str) -> String {
     format!("{n} {thing}{}", if n == 1 { "" } else { "s" })
 }
 
-impl<V: Vector<Real = f64>> Core<V> {
+impl<V: Vector> Core<V> {
     /// Checks a state read for this solver (its arrays already have this solver's lengths);
     /// the error names the first field that no run of this case can reach.
     pub(super) fn validate_saved(&self, s: &Saved<V>) -> Check {
@@ -60,14 +60,10 @@ impl<V: Vector<Real = f64>> Core<V> {
         check_active(s)?;
         permutation("fluid.id", &s.fluid.id, &self.fluid.id)?;
         let f = &s.fluid;
-        for (field, v) in [
-            ("fluid.pos", &f.pos),
-            ("fluid.vel", &f.vel),
-            ("fluid.pos_saved", &f.pos_saved),
-            ("fluid.vel_saved", &f.vel_saved),
-        ] {
-            finite_vectors(field, v)?;
-        }
+        finite_vectors("fluid.pos", &f.pos)?;
+        finite_vectors("fluid.vel", &f.vel)?;
+        finite_vectors("fluid.pos_saved", &f.pos_saved)?;
+        finite_vectors("fluid.vel_saved", &f.vel_saved)?;
         densities("fluid.rho", &f.rho)?;
         densities("fluid.rho_saved", &f.rho_saved)?;
         in_domain(
@@ -107,30 +103,13 @@ impl<V: Vector<Real = f64>> Core<V> {
                 ));
             }
         }
-        for (field, saved, built) in [
-            ("walls.pos0", &k.pos0, &case.pos0),
-            ("walls.normal0", &k.normal0, &case.normal0),
-        ] {
-            for (i, (x, &j)) in saved.iter().zip(&at_case).enumerate() {
-                if !same_bits(*x, built[j]) {
-                    return Err(invalid(
-                        field,
-                        Some(i),
-                        format!("{x:?}"),
-                        format!("wall particle {} has {:?} in the case", k.id[i], built[j]),
-                    ));
-                }
-            }
-        }
-        for (field, v) in [
-            ("walls.pos", &k.pos),
-            ("walls.vel", &k.vel),
-            ("walls.normal", &k.normal),
-            ("walls.wall_vel", &k.wall_vel),
-            ("walls.wall_acc", &k.wall_acc),
-        ] {
-            finite_vectors(field, v)?;
-        }
+        as_built("walls.pos0", &k.pos0, &case.pos0, &at_case, &k.id)?;
+        as_built("walls.normal0", &k.normal0, &case.normal0, &at_case, &k.id)?;
+        finite_vectors("walls.pos", &k.pos)?;
+        finite_vectors("walls.vel", &k.vel)?;
+        finite_vectors("walls.normal", &k.normal)?;
+        finite_vectors("walls.wall_vel", &k.wall_vel)?;
+        finite_vectors("walls.wall_acc", &k.wall_acc)?;
         // finite only: a wall density is clamped to rho0 or recomputed by the wall model, and mDBC's
         // unclamped variant is not bounded below by anything the checkpoint could be held to
         finite_reals("walls.rho", &k.rho)?;
@@ -138,8 +117,30 @@ impl<V: Vector<Real = f64>> Core<V> {
     }
 }
 
+/// Each saved particle's constant of the case (`saved[i]`, of the particle `at_case[i]` of the
+/// case, id `id[i]`) bitwise as the case has it (`built`).
+fn as_built<W: Vector>(
+    field: &'static str,
+    saved: &[W],
+    built: &[W],
+    at_case: &[usize],
+    id: &[u32],
+) -> Check {
+    for (i, (x, &j)) in saved.iter().zip(at_case).enumerate() {
+        if !same_bits(*x, built[j]) {
+            return Err(invalid(
+                field,
+                Some(i),
+                format!("{x:?}"),
+                format!("wall particle {} has {:?} in the case", id[i], built[j]),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Time, step, step limit, Verlet counter and last step.
-fn check_scalars<V: Vector<Real = f64>>(s: &Saved<V>, verlet_every: u32) -> Check {
+fn check_scalars<V: Vector>(s: &Saved<V>, verlet_every: u32) -> Check {
     if !(s.time.is_finite() && s.time >= 0.0) {
         return Err(invalid(
             "time",
@@ -156,7 +157,7 @@ fn check_scalars<V: Vector<Real = f64>>(s: &Saved<V>, verlet_every: u32) -> Chec
             "the step count would overflow at the next step",
         ));
     }
-    match s.dt_limit {
+    match (s.dt_limit.0, s.dt_limit.1.to_f64()) {
         (0, v) if v.to_bits() != 0 => {
             return Err(invalid(
                 "dt_limit",
@@ -205,7 +206,7 @@ fn check_scalars<V: Vector<Real = f64>>(s: &Saved<V>, verlet_every: u32) -> Chec
 }
 
 /// The active count, the exclusion counters and the excluded flags.
-fn check_active<V: Vector<Real = f64>>(s: &Saved<V>) -> Check {
+fn check_active<V: Vector>(s: &Saved<V>) -> Check {
     let n = s.fluid.excluded.len() as u64;
     let n_active = s.n_active;
     if n_active > n {
@@ -274,31 +275,36 @@ fn permutation(field: &'static str, saved: &[u32], own: &[u32]) -> Result<Vec<us
     Ok(at)
 }
 
-fn finite_vectors<V: Vector<Real = f64>>(field: &'static str, v: &[V]) -> Check {
+fn finite_vectors<W: Vector>(field: &'static str, v: &[W]) -> Check {
     match v.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(invalid(field, Some(i), format!("{:?}", v[i]), "not finite")),
         None => Ok(()),
     }
 }
 
-fn finite_reals(field: &'static str, v: &[f64]) -> Check {
+fn finite_reals<R: Real>(field: &'static str, v: &[R]) -> Check {
     match v.iter().position(|x| !x.is_finite()) {
-        Some(i) => Err(invalid(field, Some(i), real(v[i]), "not finite")),
+        Some(i) => Err(invalid(field, Some(i), real(v[i].to_f64()), "not finite")),
         None => Ok(()),
     }
 }
 
-fn densities(field: &'static str, v: &[f64]) -> Check {
-    match v.iter().position(|&x| !(x.is_finite() && x > 0.0)) {
-        Some(i) => Err(invalid(field, Some(i), real(v[i]), "a density is finite and > 0")),
+fn densities<R: Real>(field: &'static str, v: &[R]) -> Check {
+    match v.iter().position(|&x| !(x.is_finite() && x > R::ZERO)) {
+        Some(i) => Err(invalid(
+            field,
+            Some(i),
+            real(v[i].to_f64()),
+            "a density is finite and > 0",
+        )),
         None => Ok(()),
     }
 }
 
 /// Every active position (already known finite) inside `[lo, hi]`, bounds included as the sort
 /// has them.
-fn in_domain<V: Vector<Real = f64>>(pos: &[V], lo: V, hi: V) -> Check {
-    let outside = |x: &V| (0..V::DIM).any(|d| x.get(d) < lo.get(d) || x.get(d) > hi.get(d));
+fn in_domain<P: Vector>(pos: &[P], lo: P, hi: P) -> Check {
+    let outside = |x: &P| (0..P::DIM).any(|d| x.get(d) < lo.get(d) || x.get(d) > hi.get(d));
     match pos.iter().position(outside) {
         Some(i) => Err(invalid(
             "fluid.pos",
@@ -311,6 +317,6 @@ fn in_domain<V: Vector<Real = f64>>(pos: &[V], lo: V, hi: V) -> Check {
 }
 
 /// Bitwise equality of two vectors (a NaN equals itself, `-0` differs from `0`).
-fn same_bits<V: Vector<Real = f64>>(a: V, b: V) -> bool {
-    (0..V::DIM).all(|d| a.get(d).to_bits() == b.get(d).to_bits())
+fn same_bits<W: Vector>(a: W, b: W) -> bool {
+    (0..W::DIM).all(|d| a.get(d).to_f64().to_bits() == b.get(d).to_f64().to_bits())
 }

@@ -3,7 +3,7 @@
 use super::*;
 use crate::eos::Tait;
 use crate::viscosity::{Artificial, Laminar};
-use glam::{DVec2, DVec3};
+use glam::{DVec2, DVec3, Vec2, Vec3};
 use proptest::prelude::Rng;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 use sph_ddt::{Antuono, Fourtakas, NearWall};
@@ -26,16 +26,16 @@ impl Random {
 /// Neighbours with random fields, read through the block's source trait.
 struct Fields<V: Vector, G> {
     vel: Vec<V>,
-    rho: Vec<f64>,
-    press: Vec<f64>,
-    weight: Vec<f64>,
-    rho_ddt: Vec<f64>,
+    rho: Vec<V::Real>,
+    press: Vec<V::Real>,
+    weight: Vec<V::Real>,
+    rho_ddt: Vec<V::Real>,
     grad: Vec<G>,
 }
 
-impl<V: Vector<Real = f64>, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
+impl<V: Vector, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
     const WALL: bool = false;
-    fn neighbour(&self, b: usize) -> (Neighbour<V, G>, f64) {
+    fn neighbour(&self, b: usize) -> (Neighbour<V, G>, V::Real) {
         let nb = Neighbour {
             vel: self.vel[b],
             rho: self.rho[b],
@@ -49,56 +49,59 @@ impl<V: Vector<Real = f64>, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
 
 /// Offers `n` random candidates around `x` to a block in rows of the given lengths (longer
 /// than a block, so it flushes inside a row), then the same candidates one by one to the
-/// pair-by-pair loop, and compares the sums, for every instruction set this processor has.
+/// pair-by-pair loop, and compares the sums, for every instruction set this processor has. The
+/// positions are double precision whatever `V`'s (`Vector::Position`), as the solver's.
 fn block_matches_pair_loop<V, D, Vi>(
     ddt: D,
     visc: Vi,
     rows: &[usize],
     grad: impl Fn(&mut Random) -> D::Gradient,
 ) where
-    V: Vector<Real = f64>,
+    V: Vector,
     D: DensityDiffusion<V>,
     Vi: Viscosity<V>,
 {
+    let r = <V::Real as Real>::from_f64;
     let h = 0.03;
-    let kernel = KernelFn::<WendlandC2, V>::new(h);
+    let kernel = KernelFn::<WendlandC2, V>::new(r(h));
     let pt = PairTerms {
         kernel,
-        eos: Tait::new(1000.0, 40.0),
-        eta2: 0.01 * h * h,
+        eos: Tait::new(r(1000.0), r(40.0)),
+        eta2: r(0.01 * h * h),
         ddt,
         visc,
     };
     let cutoff2 = kernel.support_squared();
     let mut rng = Random::new();
     let n: usize = rows.iter().sum();
-    let x = V::from_fn(|d| 0.1 * (d + 1) as f64);
+    type P<V> = <V as Vector>::Position;
+    let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
     // candidates in a cube of side 3 * 2h around x: about a sixth inside the support in 3D
-    let pos: Vec<V> = (0..n)
-        .map(|_| x + V::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
+    let pos: Vec<P<V>> = (0..n)
+        .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
         .collect();
     let f = Fields::<V, D::Gradient> {
-        vel: (0..n).map(|_| V::from_fn(|_| rng.next() - 0.5)).collect(),
-        rho: (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect(),
-        press: (0..n).map(|_| 1e4 * rng.next()).collect(),
-        weight: (0..n).map(|_| 0.5 + rng.next()).collect(),
-        rho_ddt: (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect(),
+        vel: (0..n).map(|_| V::from_fn(|_| r(rng.next() - 0.5))).collect(),
+        rho: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
+        press: (0..n).map(|_| r(1e4 * rng.next())).collect(),
+        weight: (0..n).map(|_| r(0.5 + rng.next())).collect(),
+        rho_ddt: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
         grad: (0..n).map(|_| grad(&mut rng)).collect(),
     };
     let centre = Centre {
-        vel: V::from_fn(|_| 0.1),
-        rho: 1001.0,
-        inv_rho: 1.0 / 1001.0,
-        press: 5e3,
-        c: pt.eos.sound_speed(1001.0),
-        rho_ddt: 1000.5,
+        vel: V::from_fn(|_| r(0.1)),
+        rho: r(1001.0),
+        inv_rho: r(1.0) / r(1001.0),
+        press: r(5e3),
+        c: pt.eos.sound_speed(r(1001.0)),
+        rho_ddt: r(1000.5),
         grad: grad(&mut rng),
     };
     let skip = 5;
     let mut expected = PairSums::ZERO;
     let mut pairs = 0;
     for (b, &xb) in pos.iter().enumerate() {
-        let r_ab = x - xb;
+        let r_ab = V::from_position(x - xb);
         let r2 = r_ab.length_squared();
         if r2 < cutoff2 && b != skip {
             let (nb, rho_ddt) = f.neighbour(b);
@@ -131,12 +134,13 @@ fn block_matches_pair_loop<V, D, Vi>(
         }
         sums = flush(&mut block, sums);
         let bits = |s: &PairSums<V>| {
-            let mut v: Vec<u64> = (0..V::DIM).map(|d| s.acc.get(d).to_bits()).collect();
-            v.extend([s.cont.to_bits(), s.diff.to_bits(), s.vmax.to_bits()]);
+            let bits = |x: V::Real| x.to_f64().to_bits();
+            let mut v: Vec<u64> = (0..V::DIM).map(|d| bits(s.acc.get(d))).collect();
+            v.extend([bits(s.cont), bits(s.diff), bits(s.vmax)]);
             v
         };
         assert_eq!(bits(&sums), bits(&expected), "{isa:?}");
-        assert!(expected.diff != 0.0 && expected.cont != 0.0);
+        assert!(expected.diff != V::Real::ZERO && expected.cont != V::Real::ZERO);
     }
 }
 
@@ -162,4 +166,28 @@ fn a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono_laminar() {
     let visc = Laminar { nu0: 1e-6 };
     let grad = |r: &mut Random| DVec2::new(r.next() - 0.5, r.next() - 0.5);
     block_matches_pair_loop::<DVec2, _, _>(ddt, visc, &[700, 1, 63, 64, 65], grad);
+}
+
+#[test]
+fn a_block_sums_bitwise_what_a_pair_loop_sums_3d_fourtakas_single() {
+    let ddt = Fourtakas::<f32>::new(
+        0.1,
+        0.03,
+        40.0,
+        1000.0,
+        9.81,
+        1000.0 * 1600.0 / 7.0,
+        7.0,
+        NearWall::SwitchOff,
+    );
+    let visc = Artificial { alpha: 0.02, h: 0.03 };
+    block_matches_pair_loop::<Vec3, _, _>(ddt, visc, &[150, 10, 0, 700, 90], |_| ());
+}
+
+#[test]
+fn a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono_laminar_single() {
+    let ddt = Antuono::<f32>::new(0.1, 0.03, 40.0, NearWall::SwitchOff);
+    let visc = Laminar { nu0: 1e-6 };
+    let grad = |r: &mut Random| Vec2::new((r.next() - 0.5) as f32, (r.next() - 0.5) as f32);
+    block_matches_pair_loop::<Vec2, _, _>(ddt, visc, &[700, 1, 63, 64, 65], grad);
 }

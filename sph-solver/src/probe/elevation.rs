@@ -41,12 +41,12 @@ impl<V: Vector> Core<V> {
         let step = (to - from) / n;
         let limit = surface_kernel_sum(V::DIM);
         let point = |z: f64| {
-            V::from_fn(|d| {
-                V::Real::from_f64(if d + 1 == V::DIM {
+            <V::Position as Vector>::from_fn(|d| {
+                if d + 1 == V::DIM {
                     z
                 } else {
                     at.get(d).copied().unwrap_or(0.0)
-                })
+                }
             })
         };
         let mut last_wet: Option<(f64, f64)> = None;

@@ -5,13 +5,14 @@ use crate::solver_core::Core;
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
 
 impl<V: Vector> Core<V> {
-    /// Calls `f(b, V_b W(x - x_b))` for every active fluid particle `b` within `2h` of `x`, with
+    /// Calls `f(b, V_b W(x - x_b))` for every active fluid particle `b` within `2h` of the
+    /// position `x`, with
     /// `V_b = m / rho_b`. Reads the cell grid of the last sort (the state after a step).
     #[inline(always)]
     fn for_each_fluid_weight<K: Kernel, F: FnMut(usize, V::Real)>(
         &self,
         kernel: &KernelFn<K, V>,
-        x: V,
+        x: V::Position,
         mut f: F,
     ) {
         let fluid = &self.fluid;
@@ -25,7 +26,7 @@ impl<V: Vector> Core<V> {
     /// The kernel sum `Gamma(x) = sum_b V_b W(x - x_b)` over the fluid, `V_b = m / rho_b`: the
     /// fluid's volume fraction in the kernel around `x` (about 1 inside the fluid, 1/2 on a flat
     /// free surface or a wall face, 0 beyond `2h` from any fluid particle).
-    pub fn kernel_sum_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V) -> V::Real {
+    pub fn kernel_sum_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V::Position) -> V::Real {
         let mut sum = V::Real::ZERO;
         self.for_each_fluid_weight(kernel, x, |_, w| sum += w);
         sum
@@ -40,7 +41,7 @@ impl<V: Vector> Core<V> {
     /// `None` (dry) when the kernel sum is below [`DRY_KERNEL_SUM`](crate::probe::DRY_KERNEL_SUM)
     /// (0.1: more than about one `dp` outside the fluid). The normalisation makes it exact for a
     /// constant pressure and, on a symmetric neighbourhood, for a linear one.
-    pub fn pressure_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V) -> Option<V::Real> {
+    pub fn pressure_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V::Position) -> Option<V::Real> {
         let (mut sum_w, mut sum_pw) = (V::Real::ZERO, V::Real::ZERO);
         let (eos, rho) = (&self.eos, &self.fluid.rho);
         self.for_each_fluid_weight(kernel, x, |b, w| {
@@ -58,7 +59,7 @@ impl<V: Vector> Core<V> {
     /// without the division (it is commented out there), which reads a velocity too small by the
     /// factor `Gamma` near a surface; MeasureTool divides, as here, so a uniform flow reads its
     /// velocity up to rounding wherever the probe is wet.
-    pub fn velocity_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V) -> Option<V> {
+    pub fn velocity_at<K: Kernel>(&self, kernel: &KernelFn<K, V>, x: V::Position) -> Option<V> {
         let (mut sum_w, mut sum_vw) = (V::Real::ZERO, V::ZERO);
         let vel = &self.fluid.vel;
         self.for_each_fluid_weight(kernel, x, |b, w| {

@@ -47,14 +47,14 @@ impl<V: Vector> Core<V> {
 
     /// Where a point probe is now: `at`, or, for a probe attached to a moving wall group, `at`
     /// carried by the group's current pose (`x = p + R (at - p) + d`, as the group's walls).
-    pub fn probe_point(&self, probe: &PointProbe) -> V {
+    pub fn probe_point(&self, probe: &PointProbe) -> V::Position {
         match probe.group_index {
             Some(g) if self.walls_move && g < self.poses.len() => {
                 let mut at = [0.0; 3];
                 at[..V::DIM].copy_from_slice(&probe.at[..V::DIM]);
-                V::from_f64_slice(&self.poses[g].apply(at))
+                <V::Position as Vector>::from_f64_slice(&self.poses[g].apply(at))
             }
-            _ => V::from_f64_slice(&probe.at),
+            _ => <V::Position as Vector>::from_f64_slice(&probe.at),
         }
     }
 }

@@ -32,6 +32,8 @@ pub struct StillWaterOptions {
     pub end: Option<f64>,
     /// Particle spacing (m), instead of the case's.
     pub dp: Option<f64>,
+    /// The precision of the arithmetic, instead of the case's.
+    pub precision: Option<sph_solver::case::Precision>,
     /// Time between samples (s).
     pub sample_interval: f64,
     /// The schemes, in order.
@@ -182,6 +184,9 @@ pub fn study_setup(opts: &StillWaterOptions, scheme: DdtScheme) -> Result<Setup,
     }
     if let Some(dp) = opts.dp {
         case.dp = dp;
+    }
+    if let Some(p) = opts.precision {
+        case.precision = p;
     }
     case.ddt = DdtSettings {
         scheme,
@@ -603,7 +608,8 @@ fn report_markdown(
     let _ = writeln!(
         w,
         "Case `{}`: {} fluid and {} wall particles, H = {} m, dp = {} m (H/dp = {:.0}), c0 = {:.2} m/s, \
-         h = {:.4} m, {} walls, {:?} kernel, viscosity {:?}, end t = {end} s (t sqrt(g/H) = {:.0}). \
+         h = {:.4} m, {} walls, {:?} kernel, viscosity {:?}, {:?} precision, end t = {end} s \
+         (t sqrt(g/H) = {:.0}). \
          Each scheme with its default delta and near-wall policy. Samples every {:.4} s.\n",
         opts.case.display(),
         setup.particles().fluid_pos.len(),
@@ -616,6 +622,7 @@ fn report_markdown(
         format!("{:?}", setup.case().boundary).to_uppercase(),
         setup.case().kernel,
         setup.case().viscosity,
+        setup.case().precision,
         end * (scene.g / scene.fill).sqrt(),
         opts.sample_interval
     );

@@ -87,6 +87,45 @@ fn rolling_tank_with_mdbc_and_green_resumes_bitwise() {
 }
 
 #[test]
+fn single_precision_dam_break_resumes_bitwise() {
+    // the single-precision state (f32 velocities and densities, f64 positions) goes through the
+    // checkpoint's f64 values exactly
+    let s = bundled(
+        "dambreak2d_coarse.ron",
+        &[
+            ("dp: 0.02", "dp: 0.04"),
+            (
+                "integrator: Symplectic,",
+                "integrator: Symplectic, precision: Single,",
+            ),
+        ],
+    );
+    assert_eq!(s.case().precision, sph_solver::case::Precision::Single);
+    run_both_ways(&s, 300);
+}
+
+#[test]
+fn a_checkpoint_of_the_other_precision_is_refused() {
+    let case = |p: &str| {
+        let with = format!("integrator: Symplectic, precision: {p},");
+        build_simulation(&bundled(
+            "dambreak2d_coarse.ron",
+            &[
+                ("dp: 0.02", "dp: 0.04"),
+                ("integrator: Symplectic,", with.as_str()),
+            ],
+        ))
+        .unwrap()
+    };
+    let (double, mut single) = (case("Double"), case("Single"));
+    let err = single
+        .restore_state(&double.save_state())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("single"), "{err}");
+}
+
+#[test]
 fn a_checkpoint_of_another_case_is_refused() {
     let a = build_simulation(&bundled("dambreak2d_coarse.ron", &[("dp: 0.02", "dp: 0.04")])).unwrap();
     let mut b = build_simulation(&bundled("hydrostatic2d.ron", &[])).unwrap();

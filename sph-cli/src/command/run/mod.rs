@@ -4,6 +4,7 @@ mod prepare;
 mod report;
 
 use super::fail;
+use crate::choices::PrecisionChoice;
 use crate::limits::LimitArgs;
 use crate::progress_bar::TimeBar;
 use crate::threads::set_threads;
@@ -48,6 +49,10 @@ pub struct RunArgs {
     /// own end time unless given (a later one extends a finished run).
     #[arg(long)]
     end: Option<f64>,
+    /// The precision of the arithmetic, instead of the case's `precision` (a resume keeps the
+    /// run's).
+    #[arg(long, conflicts_with = "resume")]
+    precision: Option<PrecisionChoice>,
     /// For testing stop and resume: stop as on Ctrl-C after the first step reaching this
     /// simulated time (s), writing a checkpoint.
     #[arg(long, hide = true, value_name = "SECONDS")]
@@ -95,13 +100,17 @@ pub fn run(args: RunArgs) -> ExitCode {
         stop_at: args.stop_at,
     };
     eprintln!(
-        "running {} ({} fluid, {} wall particles) to t = {} s into {} ({})",
+        "running {} ({} fluid, {} wall particles) to t = {} s into {} ({}, {})",
         setup.case().name,
         setup.fluid_count(),
         setup.wall_count(),
         setup.case().time.end,
         out_dir.display(),
-        sph_solver::Isa::current().name()
+        sph_solver::Isa::current().name(),
+        match setup.case().precision {
+            sph_solver::case::Precision::Double => "double precision",
+            sph_solver::case::Precision::Single => "single precision",
+        }
     );
     let result = match checkpoint {
         Some(c) => sph_run::runner::resume_built(&setup, sim, &opts, c),

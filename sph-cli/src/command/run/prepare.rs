@@ -62,15 +62,17 @@ pub fn fresh(args: &RunArgs) -> Result<Prepared, String> {
     let Some(case) = args.case.as_deref() else {
         return Err("give a case file, or --resume DIR".into());
     };
-    let (text, mut setup) = load_case_with(case, &args.limits, args.end)?;
+    let precision = args.precision.map(|p| p.0);
+    let (text, mut setup) = load_case_with(case, &args.limits, args.end, precision)?;
     let sim = build_checked(&mut setup, args.checkpoint_every)?;
-    let manifest = Manifest::new(
+    let mut manifest = Manifest::new(
         case,
         &text,
         &setup.case().name,
         setup.case().time.end,
         args.checkpoint_every,
     );
+    manifest.precision = precision;
     let out_dir = args
         .out
         .clone()
