@@ -1,4 +1,4 @@
-//! DBC or mDBC, chosen at run time: one solver type for both.
+//! DBC, mDBC or no walls, chosen at run time: one solver type for all three.
 
 use crate::dbc::Dbc;
 use crate::mdbc::Mdbc;
@@ -10,8 +10,15 @@ use sph_kernels::{Kernel, KernelFn, Real, Vector};
 /// evaluation, outside the fluid's pair loop, which is the same code for both. So a solver needs
 /// no separate monomorphisation per wall model; the branch is taken once per evaluation, not per
 /// pair (a solver generic over [`Dbc`] or [`Mdbc`] directly works too).
+///
+/// [`Walls::None`] is a scene without wall particles: its wall loops run over no particles (a
+/// query of an empty grid per fluid particle), where [`crate::NoWalls`] compiles them out; the
+/// solver takes it so that a scene without walls needs no force loop of its own (the build
+/// compiles half as many).
 #[derive(Clone, Copy, Debug)]
 pub enum Walls<R> {
+    /// No wall particles.
+    None,
     /// Dynamic boundary conditions.
     Dbc(Dbc<R>),
     /// Modified dynamic boundary conditions.
@@ -24,6 +31,7 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
 
     fn name(&self) -> &'static str {
         match self {
+            Walls::None => "none",
             Walls::Dbc(_) => "DBC",
             Walls::Mdbc(m) if m.clone.is_some() => "mDBC (pressure clone)",
             Walls::Mdbc(_) => "mDBC",
@@ -42,6 +50,7 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
         fluid: &S,
     ) {
         match self {
+            Walls::None => {}
             Walls::Dbc(d) => WallModel::<V>::prepare(d, kernel, walls, fluid),
             Walls::Mdbc(m) => WallModel::<V>::prepare(m, kernel, walls, fluid),
         }
@@ -50,7 +59,7 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
     #[inline(always)]
     fn no_penetration(&self) -> bool {
         match self {
-            Walls::Dbc(_) => false,
+            Walls::None | Walls::Dbc(_) => false,
             Walls::Mdbc(m) => m.no_penetration,
         }
     }
@@ -58,6 +67,7 @@ impl<V: Vector> WallModel<V> for Walls<V::Real> {
     #[inline(always)]
     fn admissible_density(&self, rho: V::Real) -> V::Real {
         match self {
+            Walls::None => rho,
             Walls::Dbc(d) => rho.max(d.rho0),
             Walls::Mdbc(m) => rho.max(m.rho0),
         }

@@ -1,5 +1,6 @@
-//! `sph bench`: a short run of the 2D dam break by this binary and by a baseline (this binary
-//! again), alternated; the table names both, gives positive rates and peak bytes, and the ratio.
+//! `sph bench`: a short run of the 2D dam break by this binary, in double and in single
+//! precision, and by a baseline (this binary again), alternated; the table names all three,
+//! gives positive rates and peak bytes, and the ratios.
 //! A wrong option is refused with exit status 2 before anything runs.
 
 mod common;
@@ -38,7 +39,7 @@ fn bench_times_this_build_against_a_baseline() {
         .lines()
         .filter(|l| l.starts_with("| baseline") || l.starts_with("| this build"))
         .collect();
-    assert_eq!(rows.len(), 2, "{text}");
+    assert_eq!(rows.len(), 3, "{text}");
     for row in rows {
         let cells: Vec<&str> = row.split('|').map(str::trim).collect();
         for rate in &cells[2..5] {
@@ -51,7 +52,12 @@ fn bench_times_this_build_against_a_baseline() {
             assert!(peak > 150.0, "{row}");
         }
     }
-    assert!(text.contains("this build against the baseline: "), "{text}");
+    for p in ["double", "single"] {
+        assert!(
+            text.contains(&format!("this build, {p} against the baseline: ")),
+            "{text}"
+        );
+    }
 }
 
 #[test]

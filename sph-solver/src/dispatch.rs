@@ -19,7 +19,7 @@ use crate::solver::Solver;
 use crate::solver_core::Core;
 use crate::viscosity::{Artificial, Inviscid, Laminar, Viscosity};
 use glam::{DVec2, DVec3, Vec2, Vec3};
-use sph_boundary::{Dbc, Mdbc, MdbcVelocity, NoWalls, PressureClone, WallModel, Walls};
+use sph_boundary::{Dbc, Mdbc, MdbcVelocity, PressureClone, WallModel, Walls};
 use sph_ddt::{Antuono, DensityDiffusion, Ferrari, Fourtakas, Green, Molteni, NoDiffusion};
 use sph_kernels::{CubicSpline, Kernel, Real, Vector, WendlandC2, WendlandC4};
 
@@ -191,7 +191,7 @@ fn with_walls<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     ddt: D,
 ) -> Result<Box<dyn Simulation>, SolverError> {
     if p.wall_pos.is_empty() {
-        return with_viscosity::<V, K, D, _>(s, p, ddt, NoWalls);
+        return with_viscosity::<V, K, D, _>(s, p, ddt, Walls::None);
     }
     let r = <V::Real as Real>::from_f64;
     let rho0 = r(s.case().rho0);

@@ -71,7 +71,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
         let eos = core.eos;
         // pressures from the equation of state
         crate::update::pressures::<V>(&mut core.fluid.press[..n], &core.fluid.rho[..n], eos);
-        if B::PRESENT {
+        if B::PRESENT && core.wall_traits.present {
             self.prepare_walls(core);
         }
         // the densities the diffusion term takes, once per particle (Fourtakas's first-order
@@ -173,6 +173,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
         let zero = V::Real::ZERO;
         let init = || (zero, zero, usize::MAX);
         let isa = self.isa;
+        let any_walls = B::PRESENT && core.wall_traits.present;
         let fluid = FluidSource {
             vel,
             rho,
@@ -208,7 +209,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 // they stay in registers (`CellGrid::fold_neighbors`); the pairs go through a
                 // block (`pair_block.rs`): gathered, computed in SIMD lanes, summed in order
                 let mut sums = PairSums::ZERO;
-                if B::PRESENT {
+                if any_walls {
                     let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
                         blk.flush(s, &pt, &centre, &walls, wall_diffusion, isa)
                     };

@@ -271,12 +271,16 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             self.rho_ddt[i] = rho_ddt;
             self.grad[i] = b.grad;
         }
+        // the diffusion term is computed for every pair, and joins the sums only where
+        // `diffuse` (`PairSums::take`): one copy of the pair loop instead of one per value of the
+        // flag, for a term computed in vain on the wall pairs of a near-wall policy that keeps
+        // walls out of it
         match isa {
-            Isa::Baseline => self.compute_baseline(pt, a, diffuse),
+            Isa::Baseline => self.compute_baseline(pt, a),
             // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA
             // (`Isa::widest`).
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => unsafe { self.compute_avx2(pt, a, diffuse) },
+            Isa::Avx2 => unsafe { self.compute_avx2(pt, a) },
         }
         self.len = 0;
         if S::WALL {
@@ -299,45 +303,30 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     /// the pair loop per combination of terms, not one per place the force loop flushes a block
     /// (compile time).
     #[inline(never)]
-    fn compute_baseline<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
+    fn compute_baseline<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
         Vi: Viscosity<V>,
     {
-        self.compute(pt, a, diffuse)
+        self.compute(pt, a)
     }
 
     /// [`PairBlock::compute`] compiled for AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn compute_avx2<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
+    unsafe fn compute_avx2<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
         Vi: Viscosity<V>,
     {
-        self.compute(pt, a, diffuse)
+        self.compute(pt, a)
     }
 
-    /// The terms of every pair in the block.
+    /// The terms of every pair in the block, the diffusion term included.
     #[inline(always)]
-    fn compute<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>, diffuse: bool)
-    where
-        K: Kernel,
-        D: DensityDiffusion<V, Gradient = G>,
-        Vi: Viscosity<V>,
-    {
-        if diffuse {
-            self.compute_with::<K, D, Vi, true>(pt, a)
-        } else {
-            self.compute_with::<K, D, Vi, false>(pt, a)
-        }
-    }
-
-    /// [`PairBlock::compute`] for one value of its flag, so the loop has no branch.
-    #[inline(always)]
-    fn compute_with<K, D, Vi, const DIFFUSE: bool>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
+    fn compute<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
@@ -359,7 +348,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             };
             let r_ab = V::from_fn(|d| self.r[d][i]);
             let rho_ddt = self.rho_ddt[i];
-            let t = pt.term(a, &b, pt.geometry(r_ab, self.r2[i]), DIFFUSE, || rho_ddt);
+            let t = pt.term(a, &b, pt.geometry(r_ab, self.r2[i]), true, || rho_ddt);
             put(&mut self.t_press, i, t.press);
             put(&mut self.t_visc, i, t.visc);
             self.t_cont[i] = t.cont;

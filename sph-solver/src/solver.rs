@@ -37,7 +37,9 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
     ) -> Result<Self, SolverError> {
         let kernel = KernelFn::<K, V>::new(params.h);
         let traits = WallTraits {
-            present: B::PRESENT,
+            // a wall model over no wall particles (`Walls::None`) skips the wall loops as one
+            // without walls compiles them out
+            present: B::PRESENT && !walls.is_empty(),
             continuity: B::WALL_CONTINUITY && wall_model.integrates_continuity(),
             no_penetration: B::PRESENT && wall_model.no_penetration(),
         };

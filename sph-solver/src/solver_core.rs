@@ -43,7 +43,7 @@ pub(crate) struct EvalStats<R> {
 /// What the wall model asks of the core, fixed when the solver is built.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct WallTraits {
-    /// The scene has a wall model with wall particles (`WallModel::PRESENT`).
+    /// The scene has a wall model (`WallModel::PRESENT`) and wall particles.
     pub present: bool,
     /// Wall densities are integrated by continuity (DBC).
     pub continuity: bool,

@@ -19,9 +19,18 @@ pub struct Measured {
 }
 
 /// Runs `exe run CASE --out OUT --quiet [--threads N]` and reads what its last lines say.
-pub fn run_once(exe: &Path, case: &Path, out: &Path, threads: Option<usize>) -> Result<Measured, String> {
+pub fn run_once(
+    exe: &Path,
+    case: &Path,
+    out: &Path,
+    threads: Option<usize>,
+    precision: Option<&str>,
+) -> Result<Measured, String> {
     let mut cmd = Command::new(exe);
     cmd.arg("run").arg(case).arg("--out").arg(out).arg("--quiet");
+    if let Some(p) = precision {
+        cmd.arg("--precision").arg(p);
+    }
     if let Some(t) = threads {
         cmd.arg("--threads").arg(t.to_string());
     }

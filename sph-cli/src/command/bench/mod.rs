@@ -1,13 +1,17 @@
 //! `sph bench`: the 2D dam break and a 3D dam break of a million fluid particles, each run a few
 //! times as `sph run` runs it, alternated with a baseline binary where one is given (this
 //! machine's timings drift by 10-15 % between runs, so only runs alternated in one sitting are
-//! compared). Prints fluid particle-steps per second, peak bytes per particle and the ratio
-//! against the baseline, as markdown.
+//! compared). This build runs each in double and in single precision (the baseline as it runs
+//! the case: in double, and without `--precision`, which a build before it does not know).
+//! Prints fluid particle-steps per second, peak bytes per particle and each ratio against the
+//! baseline, as markdown.
 
 mod child;
 
 use super::fail;
+use crate::choices::PrecisionChoice;
 use child::{run_once, Measured};
+use sph_solver::case::Precision;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -33,6 +37,16 @@ pub struct BenchArgs {
     /// End time of every benchmark's run instead of its own (s), for a quick look.
     #[arg(long)]
     end: Option<f64>,
+    /// Only this precision of this build (default: both).
+    #[arg(long)]
+    precision: Option<PrecisionChoice>,
+}
+
+/// A binary that is run, and the precision it is asked for (`None`: the case's, double).
+struct Runner {
+    label: &'static str,
+    exe: PathBuf,
+    precision: Option<&'static str>,
 }
 
 /// One benchmark: a bundled case, the changes to its text, its end time.
@@ -83,12 +97,28 @@ fn run_benches(args: &BenchArgs) -> Result<String, String> {
         return Err(format!("--end {e}: must be a positive time in seconds"));
     }
     let this = std::env::current_exe().map_err(|e| format!("finding this program: {e}"))?;
-    let mut binaries = vec![("this build", this)];
+    let mut binaries = Vec::new();
     if let Some(b) = &args.baseline {
         if !b.is_file() {
             return Err(format!("--baseline {}: no such file", b.display()));
         }
-        binaries.insert(0, ("baseline", b.clone()));
+        binaries.push(Runner {
+            label: "baseline",
+            exe: b.clone(),
+            precision: None,
+        });
+    }
+    for (p, label, flag) in [
+        (Precision::Double, "this build, double", "double"),
+        (Precision::Single, "this build, single", "single"),
+    ] {
+        if args.precision.map_or(true, |c| c.0 == p) {
+            binaries.push(Runner {
+                label,
+                exe: this.clone(),
+                precision: Some(flag),
+            });
+        }
     }
     let benches: Vec<&Bench> = BENCHES
         .iter()
@@ -112,7 +142,7 @@ fn run_benches(args: &BenchArgs) -> Result<String, String> {
 fn measure_all(
     args: &BenchArgs,
     benches: &[&Bench],
-    binaries: &[(&str, PathBuf)],
+    binaries: &[Runner],
     work: &Path,
 ) -> Result<Vec<Vec<Vec<Measured>>>, String> {
     let mut all = Vec::new();
@@ -120,10 +150,10 @@ fn measure_all(
         let case = write_case(args, b, work)?;
         let mut runs = vec![Vec::new(); binaries.len()];
         for round in 0..args.rounds {
-            for (i, (label, exe)) in binaries.iter().enumerate() {
+            for (i, r) in binaries.iter().enumerate() {
                 let out = work.join(format!("{}-{round}-{i}", b.name));
-                eprintln!("{} round {}/{}: {label}", b.name, round + 1, args.rounds);
-                let m = run_once(exe, &case, &out, args.threads);
+                eprintln!("{} round {}/{}: {}", b.name, round + 1, args.rounds, r.label);
+                let m = run_once(&r.exe, &case, &out, args.threads, r.precision);
                 let _ = std::fs::remove_dir_all(&out);
                 runs[i].push(m?);
             }
@@ -170,13 +200,13 @@ fn spread(mut v: Vec<f64>) -> (f64, f64, f64) {
 fn render(
     args: &BenchArgs,
     benches: &[&Bench],
-    binaries: &[(&str, PathBuf)],
+    binaries: &[Runner],
     measured: &[Vec<Vec<Measured>>],
 ) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "precision: double (the only one built); SIMD: {}; threads: {}; {} rounds, alternated",
+        "SIMD: {}; threads: {}; {} rounds, alternated",
         sph_solver::Isa::current().name(),
         args.threads.map_or("all cores".to_string(), |t| t.to_string()),
         args.rounds
@@ -194,7 +224,7 @@ fn render(
         );
         let _ = writeln!(s, "|---|---|---|---|---|");
         let mut medians = Vec::new();
-        for ((label, exe), r) in binaries.iter().zip(runs) {
+        for (runner, r) in binaries.iter().zip(runs) {
             let (lo, mid, hi) = spread(r.iter().map(|m| m.rate).collect());
             medians.push((lo, mid));
             let peak = r
@@ -206,17 +236,22 @@ fn render(
                 });
             let _ = writeln!(
                 s,
-                "| {label} ({}) | {lo:.4e} | {mid:.4e} | {hi:.4e} | {peak} |",
-                exe.display()
+                "| {} ({}) | {lo:.4e} | {mid:.4e} | {hi:.4e} | {peak} |",
+                runner.label,
+                runner.exe.display()
             );
         }
-        if let [(base_lo, base_mid), (lo, mid)] = medians[..] {
-            let _ = writeln!(
-                s,
-                "\nthis build against the baseline: {:.3}x (medians), {:.3}x (minimums)",
-                mid / base_mid,
-                lo / base_lo
-            );
+        if args.baseline.is_some() {
+            let (base_lo, base_mid) = medians[0];
+            for (runner, &(lo, mid)) in binaries.iter().zip(&medians).skip(1) {
+                let _ = writeln!(
+                    s,
+                    "\n{} against the baseline: {:.3}x (medians), {:.3}x (minimums)",
+                    runner.label,
+                    mid / base_mid,
+                    lo / base_lo
+                );
+            }
         }
     }
     s
