@@ -115,6 +115,30 @@ fn a_run_stopped_half_way_and_resumed_ends_byte_identical() {
 }
 
 #[test]
+fn a_single_precision_run_resumes_in_single_precision() {
+    let dir = folder("single");
+    let (case, a, b) = (dir.join("tiny.ron"), dir.join("a"), dir.join("b"));
+    let single = ["--precision", "single"];
+    let err = run_ok(&[&["run", s(&case), "--quiet", "--out", s(&a)], &single[..]].concat());
+    assert!(err.contains("single precision"), "{err}");
+    let stop = ["--checkpoint-every", "0.015", "--stop-at", "0.03"];
+    run_ok(&[&["run", s(&case), "--quiet", "--out", s(&b)], &single[..], &stop[..]].concat());
+    let manifest = std::fs::read_to_string(b.join("run.ron")).unwrap();
+    assert!(manifest.contains("precision: Some(Single)"), "{manifest}");
+    // the resume takes the run's precision from run.ron, not the case's (double)
+    let err = run_ok(&["run", "--resume", s(&b), "--quiet"]);
+    assert!(err.contains("single precision"), "{err}");
+    let (whole, resumed) = (outputs(&a), outputs(&b));
+    assert_eq!(whole.len(), 10, "{:?}", whole.keys());
+    for (name, bytes) in &whole {
+        assert!(bytes == &resumed[name], "{name} differs after the resume");
+    }
+    // and single precision is another run than double's
+    assert!(whole["tiny_0006.vtu"] != straight()["tiny_0006.vtu"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn rows_and_files_written_after_the_checkpoint_before_a_crash_are_not_duplicated() {
     let dir = folder("crash");
     let (case, b) = (dir.join("tiny.ron"), dir.join("b"));

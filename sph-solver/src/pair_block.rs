@@ -25,9 +25,13 @@ use std::sync::OnceLock;
 pub(crate) const BLOCK: usize = 64;
 
 /// The multiple of pairs a block's terms are computed for ([`PairBlock::compute`]): two vector
-/// iterations of eight `f32` lanes, four of four `f64` lanes; [`BLOCK`] is a multiple of it.
-const PAD: usize = 16;
-const _: () = assert!(BLOCK % PAD == 0);
+/// iterations of AVX2's lanes, 8 pairs of `f64` or 16 of `f32` (`64 / size_of::<R>()`). A larger
+/// multiple computes more pairs that are never summed (3D's last block of a particle); a smaller
+/// one leaves pairs to the scalar epilogue. [`BLOCK`] is a multiple of both.
+const fn pad<R>() -> usize {
+    64 / core::mem::size_of::<R>()
+}
+const _: () = assert!(BLOCK % pad::<f32>() == 0 && BLOCK % pad::<f64>() == 0);
 
 /// The instruction set the pair arithmetic runs with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -332,12 +336,12 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         D: DensityDiffusion<V, Gradient = G>,
         Vi: Viscosity<V>,
     {
-        // a whole number of vector iterations: the entries past `len` hold an earlier block's
+        // a whole number of vector iterations (`pad`): the entries past `len` hold an earlier block's
         // pairs (or the zeros of a new block), whose terms are computed and never summed, so the
         // pairs' own lanes are the same and the scalar epilogue the compiler adds for a short
         // trip count (most of a 2D particle's 20 to 30 pairs with 8 `f32` lanes unrolled twice)
         // does not run
-        let len = self.len.next_multiple_of(PAD).min(BLOCK);
+        let len = self.len.next_multiple_of(pad::<V::Real>()).min(BLOCK);
         for i in 0..len {
             let b = Neighbour {
                 vel: V::from_fn(|d| self.vel[d][i]),
