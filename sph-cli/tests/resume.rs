@@ -122,7 +122,14 @@ fn a_single_precision_run_resumes_in_single_precision() {
     let err = run_ok(&[&["run", s(&case), "--quiet", "--out", s(&a)], &single[..]].concat());
     assert!(err.contains("single precision"), "{err}");
     let stop = ["--checkpoint-every", "0.015", "--stop-at", "0.03"];
-    run_ok(&[&["run", s(&case), "--quiet", "--out", s(&b)], &single[..], &stop[..]].concat());
+    run_ok(
+        &[
+            &["run", s(&case), "--quiet", "--out", s(&b)],
+            &single[..],
+            &stop[..],
+        ]
+        .concat(),
+    );
     let manifest = std::fs::read_to_string(b.join("run.ron")).unwrap();
     assert!(manifest.contains("precision: Some(Single)"), "{manifest}");
     // the resume takes the run's precision from run.ron, not the case's (double)

@@ -11,6 +11,7 @@ const NOT_RUN: &[&str] = &[
     "Wave flume, the long setting (150 periods, `--end 300`): not run (about 6 h here).",
     "Sloshing, the long setting (60 s, `sph run cases/sloshing2d.ron --end 60`): docs/cases.md.",
     "Long still water (300 s) per density diffusion scheme: `sph still-water`, docs/ddt.md.",
+    "Every scene in single precision (`precision: Single`): not run by this command yet (it builds every scene in double). The DBC still-water tank in single is a CI test, `single_precision_tank_holds_hydrostatic_pressure_and_rest` (mid-depth error 1.08 % against double's 1.19 %); the 300 s still water in single is docs/still-water-h10-single.md.",
 ];
 
 /// Renders the report.
