@@ -162,15 +162,16 @@ where
 {
     /// The pair `(a, b)`'s terms, before they join the sums ([`PairSums::take`]): a function
     /// of the pair alone, so a block of pairs is one loop without a dependence between its
-    /// iterations, which the compiler vectorises (`pair_block.rs`).
+    /// iterations, which the compiler vectorises (`pair_block.rs`). The diffusion term is
+    /// computed for every pair (`rho_ddt_b`: `b`'s density as the scheme diffuses it); whether
+    /// it joins the sums is [`PairSums::take`]'s flag.
     #[inline(always)]
     pub fn term(
         &self,
         a: &Centre<V, D::Gradient>,
         b: &Neighbour<V, D::Gradient>,
         g: PairGeometry<V>,
-        diffuse: bool,
-        rho_ddt_b: impl FnOnce() -> V::Real,
+        rho_ddt_b: V::Real,
     ) -> PairTerm<V> {
         let inv_rho_b = V::Real::ONE / b.rho;
         let grad = g.r_ab * g.f_ab;
@@ -198,8 +199,8 @@ where
                 m_b: b.weight,
             });
         }
-        if D::ACTIVE && diffuse {
-            let pair = self.ddt_pair(&g, a.rho_ddt, a.c, rho_ddt_b(), b.rho);
+        if D::ACTIVE {
+            let pair = self.ddt_pair(&g, a.rho_ddt, a.c, rho_ddt_b, b.rho);
             t.diff = self.ddt.pair_unscaled(&pair, &a.grad, &b.grad) * (b.weight * inv_rho_b);
         }
         t
@@ -224,7 +225,7 @@ pub(crate) struct PairTerm<V: Vector> {
 impl<V: Vector> PairSums<V> {
     /// The sums with one pair's terms added: the maximum, the continuity sum, the pressure
     /// term subtracted from the acceleration, the viscous term added, and the diffusion sum.
-    /// `diffuse` is the flag the terms were computed with.
+    /// `diffuse` says whether the diffusion term joins the sums (it is computed for every pair).
     #[inline(always)]
     pub fn take<D: DensityDiffusion<V>, Vi: Viscosity<V>>(mut self, t: &PairTerm<V>, diffuse: bool) -> Self {
         self.vmax = larger(self.vmax, t.vr);

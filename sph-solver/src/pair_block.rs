@@ -352,7 +352,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             };
             let r_ab = V::from_fn(|d| self.r[d][i]);
             let rho_ddt = self.rho_ddt[i];
-            let t = pt.term(a, &b, pt.geometry(r_ab, self.r2[i]), true, || rho_ddt);
+            let t = pt.term(a, &b, pt.geometry(r_ab, self.r2[i]), rho_ddt);
             put(&mut self.t_press, i, t.press);
             put(&mut self.t_visc, i, t.visc);
             self.t_cont[i] = t.cont;

@@ -20,9 +20,14 @@ use sph_neighbors::{permute, CellGrid};
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Scratch<V: Vector> {
     pub vec: Vec<V>,
-    /// The positions' second buffer where `V` is not its own position type (single precision;
-    /// in double the vectors' buffers serve, [`Vector::as_positions`]).
+    /// The fluid positions' second buffer where `V` is not its own position type (single
+    /// precision; in double the accelerations serve, [`Vector::as_positions`]).
     pub pos: Vec<V::Position>,
+    /// The same for the wall positions (in double `vec` serves): a buffer of the walls' length,
+    /// so that moving walls and the fluid, sorted every step, do not refill one buffer to the
+    /// other's length at each sort (`permute` copies the whole array into a buffer of another
+    /// length before it reorders).
+    pub wall_pos: Vec<V::Position>,
     pub real: Vec<V::Real>,
     pub index: Vec<u32>,
     pub flag: Vec<bool>,
@@ -198,7 +203,7 @@ impl<V: Vector> Core<V> {
         sc.order.clear();
         sc.order.extend_from_slice(order);
         let order = &sc.order;
-        let pos_scratch = V::as_positions(&mut sc.vec).unwrap_or(&mut sc.pos);
+        let pos_scratch = V::as_positions(&mut sc.vec).unwrap_or(&mut sc.wall_pos);
         permute(order, &mut w.pos, pos_scratch);
         if !w.pos0.is_empty() {
             permute(order, &mut w.pos0, pos_scratch);

@@ -42,7 +42,7 @@ impl<V: Vector> Core<V> {
             // fixed walls were sorted once: their sort's second buffers are not needed again
             self.scratch.vec = Vec::new();
             self.scratch.real = Vec::new();
-            self.scratch.pos = Vec::new();
+            self.scratch.wall_pos = Vec::new();
         }
         Ok(())
     }

@@ -87,4 +87,37 @@ fn steps_allocate_nothing() {
         assert_eq!(values.len(), 6);
         assert!(values[0].is_some() && values[1].is_none(), "{values:?}");
     }
+    single_precision_steps_with_moving_walls_allocate_nothing();
+}
+
+/// The same in single precision, with moving walls (the rolling tank), whose walls and fluid are
+/// sorted every step through buffers of positions of their own (`Scratch`). Called from
+/// [`steps_allocate_nothing`], not a test of its own: the allocation counter is global, and a
+/// second test running beside the first would count the other's allocations.
+fn single_precision_steps_with_moving_walls_allocate_nothing() {
+    let s = bundled(
+        "sloshing2d.ron",
+        &[
+            ("dp: 0.01,", "dp: 0.02,"),
+            ("kernel: WendlandC2,", "kernel: WendlandC2, precision: Single,"),
+        ],
+    );
+    assert_eq!(s.case().precision, sph_solver::case::Precision::Single);
+    let mut sim = build_simulation(&s).unwrap();
+    rayon::scope(|_| {
+        for _ in 0..20 {
+            sim.step().unwrap();
+        }
+        ALLOCATIONS.store(0, Ordering::SeqCst);
+        COUNTING.store(true, Ordering::SeqCst);
+        for _ in 0..200 {
+            sim.step().unwrap();
+        }
+        COUNTING.store(false, Ordering::SeqCst);
+    });
+    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    assert_eq!(
+        n, 0,
+        "single precision, moving walls: {n} allocations in 200 steps"
+    );
 }

@@ -105,7 +105,7 @@ fn block_matches_pair_loop<V, D, Vi>(
         let r2 = r_ab.length_squared();
         if r2 < cutoff2 && b != skip {
             let (nb, rho_ddt) = f.neighbour(b);
-            let t = pt.term(&centre, &nb, pt.geometry(r_ab, r2), true, || rho_ddt);
+            let t = pt.term(&centre, &nb, pt.geometry(r_ab, r2), rho_ddt);
             expected = expected.take::<D, Vi>(&t, true);
             pairs += 1;
         }
@@ -144,20 +144,29 @@ fn block_matches_pair_loop<V, D, Vi>(
     }
 }
 
-#[test]
-fn a_block_sums_bitwise_what_a_pair_loop_sums_3d_fourtakas() {
+/// The 3D Fourtakas case of [`block_matches_pair_loop`], in `V`'s precision.
+fn fourtakas_3d<V: Vector>() {
+    let r = <V::Real as Real>::from_f64;
     let ddt = Fourtakas::new(
-        0.1,
-        0.03,
-        40.0,
-        1000.0,
-        9.81,
-        1000.0 * 1600.0 / 7.0,
-        7.0,
+        r(0.1),
+        r(0.03),
+        r(40.0),
+        r(1000.0),
+        r(9.81),
+        r(1000.0 * 1600.0 / 7.0),
+        r(7.0),
         NearWall::SwitchOff,
     );
-    let visc = Artificial { alpha: 0.02, h: 0.03 };
-    block_matches_pair_loop::<DVec3, _, _>(ddt, visc, &[150, 10, 0, 700, 90], |_| ());
+    let visc = Artificial {
+        alpha: r(0.02),
+        h: r(0.03),
+    };
+    block_matches_pair_loop::<V, _, _>(ddt, visc, &[150, 10, 0, 700, 90], |_| ());
+}
+
+#[test]
+fn a_block_sums_bitwise_what_a_pair_loop_sums_3d_fourtakas() {
+    fourtakas_3d::<DVec3>();
 }
 
 #[test]
@@ -170,18 +179,7 @@ fn a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono_laminar() {
 
 #[test]
 fn a_block_sums_bitwise_what_a_pair_loop_sums_3d_fourtakas_single() {
-    let ddt = Fourtakas::<f32>::new(
-        0.1,
-        0.03,
-        40.0,
-        1000.0,
-        9.81,
-        1000.0 * 1600.0 / 7.0,
-        7.0,
-        NearWall::SwitchOff,
-    );
-    let visc = Artificial { alpha: 0.02, h: 0.03 };
-    block_matches_pair_loop::<Vec3, _, _>(ddt, visc, &[150, 10, 0, 700, 90], |_| ());
+    fourtakas_3d::<Vec3>();
 }
 
 #[test]
