@@ -6,8 +6,55 @@ use sph_kernels::Vector;
 use super::CellGrid;
 use crate::periodic::wrapped_window;
 
+/// The most runs of particles a periodic query scans: up to four cells on each of the `y` and
+/// `z` axes (the slack of the window can reach a fourth cell) and two ranges of cells along `x`.
+const MAX_RUNS: usize = 4 * 4 * 2;
+
+/// What a periodic query scans around one point: the point wrapped into the periods, the
+/// minimum image's `L` and `L / 2` per axis, and the runs of sorted particles of its window of
+/// cells, in the order they are scanned.
+pub(super) struct PeriodicWindow<P> {
+    /// The query point, wrapped into the periods.
+    pub(super) x: P,
+    /// `L` per axis (0 where not periodic).
+    pub(super) len: [f64; 3],
+    /// `L / 2` per axis (infinite where not periodic, so the minimum image leaves it alone).
+    pub(super) half: [f64; 3],
+    /// The runs `start..end` of sorted particles; the first `n` are used.
+    pub(super) runs: [(u32, u32); MAX_RUNS],
+    /// The number of runs.
+    pub(super) n: usize,
+}
+
 impl<V: Vector> CellGrid<V> {
     /// [`CellGrid::for_each_neighbor`] when some axis is periodic.
+    ///
+    /// The window of cells and its runs of particles come from [`CellGrid::periodic_window`],
+    /// which does not depend on `f`; this function, one copy per closure, is the loop over the
+    /// runs' particles alone. Never inlined: inlined into [`CellGrid::for_each_neighbor`], its
+    /// copy of the caller's closure made the non-periodic loop too large for the closure to be
+    /// inlined there, and every non-periodic pair paid a call (+23 % instructions per step on the
+    /// coarse dam break).
+    #[inline(never)]
+    pub(super) fn for_each_neighbor_periodic<F>(&self, x: V::Position, positions: &[V::Position], mut f: F)
+    where
+        F: FnMut(usize, V, V::Real),
+    {
+        let support2 = self.cutoff_squared();
+        let w = self.periodic_window(x);
+        for &(start, end) in &w.runs[..w.n] {
+            let start = start as usize;
+            for (j, &xj) in positions[start..end as usize].iter().enumerate() {
+                let r = V::from_position(min_image(w.x - xj, w.len, w.half));
+                let r2 = r.length_squared();
+                if r2 < support2 {
+                    f(start + j, r, r2);
+                }
+            }
+        }
+    }
+
+    /// The window of a periodic query around `x` ([`PeriodicWindow`]).
     ///
     /// Per axis the window is up to two ranges of cells (two when it wraps around a period);
     /// along `x` each range is one contiguous run of particles, as in the non-periodic query.
@@ -16,38 +63,36 @@ impl<V: Vector> CellGrid<V> {
     /// non-periodic query), the displacement across the period, `fl(x - x_j) -+ L`, carries the
     /// rounding error of `x - x_j ~ L`, up to `eps L / 2`, which is `eps n / 2` cells (the
     /// correction by `L` itself is exact, Sterbenz). Cells are at least `cell_size` wide, so one
-    /// cell of half-width covers the support.
+    /// cell of half-width covers the support. A non-finite coordinate on a periodic axis, or a
+    /// point whose window misses the grid on another axis, gives no runs.
     ///
-    /// Never inlined: inlined into [`CellGrid::for_each_neighbor`], its copy of the caller's
-    /// closure made the non-periodic loop too large for the closure to be inlined there, and
-    /// every non-periodic pair paid a call (+23 % instructions per step on the coarse dam break).
+    /// Never inlined, and independent of the caller's closure: one copy per vector type.
     #[inline(never)]
-    pub(super) fn for_each_neighbor_periodic<F>(&self, x: V::Position, positions: &[V::Position], mut f: F)
-    where
-        F: FnMut(usize, V, V::Real),
-    {
+    pub(super) fn periodic_window(&self, x: V::Position) -> PeriodicWindow<V::Position> {
         const EMPTY: (isize, isize) = (1, 0);
-        let support2 = self.cutoff_squared();
         let x = self.wrap(x);
+        let mut w = PeriodicWindow {
+            x,
+            len: [0.0; 3],
+            half: [f64::INFINITY; 3],
+            runs: [(0, 0); MAX_RUNS],
+            n: 0,
+        };
         let mut window = [[(0isize, 0isize), EMPTY]; 3];
-        // the minimum image per axis: `L` and `L / 2`; an infinite `L / 2` on the other axes
-        // leaves their components as they are, with no test of which axes are periodic per pair
-        let mut len = [0.0; 3];
-        let mut half = [f64::INFINITY; 3];
-        for (d, w) in window.iter_mut().enumerate().take(V::DIM) {
+        for (d, win) in window.iter_mut().enumerate().take(V::DIM) {
             let n = self.dims[d];
             let xd = x.get(d);
             match &self.periodic[d] {
                 Some(p) => {
-                    len[d] = p.len;
-                    half[d] = p.half;
+                    w.len[d] = p.len;
+                    w.half[d] = p.half;
                     if !xd.is_finite() {
-                        return;
+                        return w;
                     }
                     // `x` is in the period, so 0 <= c <= n
                     let c = (xd - p.lo) * p.inv;
                     let slack = 1.0 + 16.0 * f64::EPSILON * (n as f64 + 1.0);
-                    *w = wrapped_window(c, slack, n);
+                    *win = wrapped_window(c, slack, n);
                 }
                 None => {
                     // as in the non-periodic query
@@ -57,9 +102,9 @@ impl<V: Vector> CellGrid<V> {
                     let lo = ((c - slack).floor() as isize).max(0);
                     let hi = ((c + slack).floor() as isize).min(n - 1);
                     if lo > hi {
-                        return;
+                        return w;
                     }
-                    *w = [(lo, hi), EMPTY];
+                    *win = [(lo, hi), EMPTY];
                 }
             }
         }
@@ -73,20 +118,16 @@ impl<V: Vector> CellGrid<V> {
                             if xa > xb {
                                 continue;
                             }
-                            let start = self.cell_start[row + xa as usize] as usize;
-                            let end = self.cell_start[row + xb as usize + 1] as usize;
-                            for (j, &xj) in positions[start..end].iter().enumerate() {
-                                let r = V::from_position(min_image(x - xj, len, half));
-                                let r2 = r.length_squared();
-                                if r2 < support2 {
-                                    f(start + j, r, r2);
-                                }
-                            }
+                            let start = self.cell_start[row + xa as usize];
+                            let end = self.cell_start[row + xb as usize + 1];
+                            w.runs[w.n] = (start, end);
+                            w.n += 1;
                         }
                     }
                 }
             }
         }
+        w
     }
 }
 
