@@ -16,9 +16,14 @@
 
 use crate::pair::{Centre, Neighbour, PairSums, PairTerm, PairTerms};
 use crate::viscosity::Viscosity;
+#[cfg(target_arch = "x86_64")]
+use compaction::compact_avx2;
+use compaction::{compact_scalar, IDX_LEN};
 use sph_ddt::DensityDiffusion;
 use sph_kernels::{Kernel, Real, Vector};
 use std::sync::OnceLock;
+
+mod compaction;
 
 /// Pairs per block: enough for the lanes to pay for the loops around them, few enough that the
 /// buffers stay in the L1 cache (2D: about 20 neighbours a particle, 3D about 100).
@@ -38,7 +43,7 @@ const _: () = assert!(BLOCK % pad::<f32>() == 0 && BLOCK % pad::<f64>() == 0);
 pub enum Isa {
     /// The target's baseline: SSE2 on x86-64 (two `f64` lanes), NEON on aarch64.
     Baseline,
-    /// x86-64 with AVX2 and FMA (four `f64` lanes).
+    /// x86-64 with AVX2, FMA and POPCNT (four `f64` lanes).
     #[cfg(target_arch = "x86_64")]
     Avx2,
 }
@@ -61,7 +66,10 @@ impl Isa {
     pub fn widest() -> Self {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            if std::is_x86_feature_detected!("avx2")
+                && std::is_x86_feature_detected!("fma")
+                && std::is_x86_feature_detected!("popcnt")
+            {
                 return Isa::Avx2;
             }
         }
@@ -132,7 +140,8 @@ pub(crate) trait NeighbourSource<V: Vector, G> {
 /// One particle's gathered neighbours and their terms (see the module).
 pub(crate) struct PairBlock<V: Vector, G> {
     len: usize,
-    idx: [u32; BLOCK],
+    /// The neighbours' sorted indices; room past [`BLOCK`] for a compaction's overflow.
+    idx: [u32; IDX_LEN],
     /// The squared distances of the candidates of a row being offered.
     candidate_r2: [V::Real; BLOCK],
     /// `r_ab`, one array per component (the first `V::DIM` used).
@@ -158,7 +167,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         let z = [V::Real::ZERO; BLOCK];
         Self {
             len: 0,
-            idx: [0; BLOCK],
+            idx: [0; IDX_LEN],
             candidate_r2: z,
             r: [z; 3],
             r2: z,
@@ -215,17 +224,29 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         for (c, chunk) in row.chunks(BLOCK).enumerate() {
             distances::<V>(&mut self.candidate_r2, x, chunk, isa);
             let first = start + c * BLOCK;
+            let n = chunk.len();
             // the block's end in a register: through `self.len` each candidate would wait for
             // the previous one's store
             let mut len = self.len;
-            for j in 0..chunk.len() {
-                let b = first + j;
-                self.idx[len] = b as u32;
-                len += ((self.candidate_r2[j] < cutoff2) & (b != skip)) as usize;
-                if len == BLOCK {
-                    self.len = len;
+            let mut next = 0;
+            while next < n {
+                let r2 = &self.candidate_r2;
+                let done = match isa {
+                    Isa::Baseline => compact_scalar(&mut self.idx, len, r2, next, n, first, skip, cutoff2),
+                    // SAFETY: `Isa::Avx2` is only chosen on a processor with AVX2 and POPCNT;
+                    // `n <= BLOCK` (a chunk) and `len < BLOCK` (a full block is flushed below)
+                    #[cfg(target_arch = "x86_64")]
+                    Isa::Avx2 => unsafe {
+                        compact_avx2(&mut self.idx, len, r2, next, n, first, skip, cutoff2)
+                    },
+                };
+                (len, next) = (done.len, done.next);
+                if len >= BLOCK {
+                    self.len = BLOCK;
                     sums = flush(self, sums);
-                    len = 0;
+                    // the hits past a full block start the next one
+                    self.idx.copy_within(BLOCK..len, 0);
+                    len -= BLOCK;
                 }
             }
             self.len = len;
