@@ -20,9 +20,9 @@
 //! ```
 //! use sph_studies::sph_solver::build_simulation;
 //! use sph_studies::validate::hydrostatic::{shepard_pressure_2d, tank_case, G, H, RHO0};
-//! use sph_studies::validate::scene::from_text;
+//! use sph_studies::validate::scene::{from_text, Variant};
 //!
-//! let setup = from_text(&tank_case("Dbc"), "tank.ron", "tank", &[], 1.0).unwrap();
+//! let setup = from_text(&tank_case("Dbc"), "tank.ron", "tank", &[], Variant::AS_WRITTEN).unwrap();
 //! let snapshot = build_simulation(&setup).unwrap().snapshot();
 //! let p = shepard_pressure_2d(&snapshot, [0.5, 0.5], setup.h(), setup.mass());
 //! let expected = RHO0 * G * (H - 0.5);

@@ -2,8 +2,9 @@
 
 use super::tradeoff::{tradeoff_quoting, TradeoffArgs};
 use super::{fail, quoted_command};
-use crate::choices::{picked_or_all, ValidateScene};
+use crate::choices::{picked_or_all, PrecisionChoice, ValidateScene};
 use crate::threads::set_threads;
+use sph_solver::case::Precision;
 use sph_studies::validate::{run_validation, SceneName, ValidateOptions};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -20,12 +21,21 @@ pub struct ValidateArgs {
     /// The folder of the bundled cases.
     #[arg(long, default_value = "cases")]
     cases: PathBuf,
-    /// The markdown report.
-    #[arg(long, default_value = "docs/validation.md")]
-    report: PathBuf,
-    /// Folder for the plots.
-    #[arg(long, default_value = "docs/validation")]
-    plots: PathBuf,
+    /// The precision every scene runs in (default: double).
+    #[arg(long, value_enum)]
+    precision: Option<PrecisionChoice>,
+    /// The markdown report (default: docs/validation.md; in single precision
+    /// docs/validation-single.md).
+    #[arg(long)]
+    report: Option<PathBuf>,
+    /// Folder for the plots (default: docs/validation; in single precision
+    /// docs/validation-single).
+    #[arg(long)]
+    plots: Option<PathBuf>,
+    /// A report whose value of each row is written beside this run's (default: in single
+    /// precision, the double-precision report docs/validation.md; in double, none).
+    #[arg(long)]
+    beside: Option<PathBuf>,
     /// Number of threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -42,13 +52,24 @@ pub fn validate(args: ValidateArgs) -> ExitCode {
     }
     let command = quoted_command("cargo run --release -p sph-cli --", "--with-tradeoff");
     let with_tradeoff = args.with_tradeoff;
+    let precision = args.precision.map_or(Precision::Double, |p| p.0);
+    let (report, plots, beside) = match precision {
+        Precision::Double => ("docs/validation.md", "docs/validation", None),
+        Precision::Single => (
+            "docs/validation-single.md",
+            "docs/validation-single",
+            Some(PathBuf::from("docs/validation.md")),
+        ),
+    };
     let opts = ValidateOptions {
         cases_dir: args.cases,
         refine: args.refine,
+        precision,
         scenes: picked_or_all(&args.scenes, |s| s.0, &SceneName::ALL),
-        report: args.report,
-        plot_dir: args.plots,
+        report: args.report.unwrap_or_else(|| PathBuf::from(report)),
+        plot_dir: args.plots.unwrap_or_else(|| PathBuf::from(plots)),
         command,
+        beside: args.beside.or(beside),
     };
     match run_validation(&opts) {
         Ok(results) => {

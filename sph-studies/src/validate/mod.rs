@@ -28,6 +28,7 @@ pub mod wave_windows;
 
 pub use row::Row;
 
+use sph_solver::case::Precision;
 use std::path::PathBuf;
 
 /// A validation scene.
@@ -78,6 +79,8 @@ pub struct ValidateOptions {
     pub cases_dir: PathBuf,
     /// Divides every scene's particle spacing (1: the bundled resolutions).
     pub refine: f64,
+    /// The precision every scene runs in.
+    pub precision: Precision,
     /// The scenes to run, in order.
     pub scenes: Vec<SceneName>,
     /// The markdown report to write.
@@ -86,6 +89,20 @@ pub struct ValidateOptions {
     pub plot_dir: PathBuf,
     /// The command line that reproduces the report, quoted in it.
     pub command: String,
+    /// Another report (of the other precision) whose value of each row is put beside this
+    /// run's ([`report::values_by_row`]).
+    pub beside: Option<PathBuf>,
+}
+
+impl ValidateOptions {
+    /// How every scene departs from its case: [`ValidateOptions::refine`] and
+    /// [`ValidateOptions::precision`].
+    pub fn variant(&self) -> scene::Variant {
+        scene::Variant {
+            refine: self.refine,
+            precision: self.precision,
+        }
+    }
 }
 
 /// What one scene gave: its rows, its plots (paths) and its wall time.
@@ -105,6 +122,14 @@ pub struct SceneResult {
 
 /// Runs the scenes and writes the report and plots; returns what each scene gave.
 pub fn run_validation(opts: &ValidateOptions) -> Result<Vec<SceneResult>, String> {
+    // read first: a missing report is an error before the runs, not after them
+    let beside = match &opts.beside {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(report::values_by_row(&text))
+        }
+        None => None,
+    };
     std::fs::create_dir_all(&opts.plot_dir).map_err(|e| format!("{}: {e}", opts.plot_dir.display()))?;
     let mut results = Vec::new();
     for &name in &opts.scenes {
@@ -122,7 +147,7 @@ pub fn run_validation(opts: &ValidateOptions) -> Result<Vec<SceneResult>, String
         eprintln!("validate: {name:?} done in {:.1} s", r.seconds);
         results.push(r);
     }
-    let text = report::markdown(opts, &results);
+    let text = report::markdown(opts, &results, beside.as_ref());
     sph_atomic_write::write_atomic(&opts.report, text.as_bytes())
         .map_err(|e| format!("{}: {e}", opts.report.display()))?;
     Ok(results)

@@ -2,6 +2,8 @@
 
 use super::sections::link;
 use super::{SceneResult, ValidateOptions};
+use sph_solver::case::Precision;
+use std::collections::HashMap;
 use std::fmt::Write as _;
 
 /// What the command does not run yet, and where those results are (kept in the report so that
@@ -11,13 +13,53 @@ const NOT_RUN: &[&str] = &[
     "Wave flume, the long setting (150 periods, `--end 300`): not run (about 6 h here).",
     "Sloshing, the long setting (60 s, `sph run cases/sloshing2d.ron --end 60`): docs/cases.md.",
     "Long still water (300 s) per density diffusion scheme: `sph still-water`, docs/ddt.md.",
-    "Every scene in single precision (`precision: Single`): not run by this command yet (it builds every scene in double). The DBC still-water tank in single is a CI test, `single_precision_tank_holds_hydrostatic_pressure_and_rest` (mid-depth error 1.08 % against double's 1.19 %); the 300 s still water in single is docs/still-water-h10-single.md.",
 ];
 
-/// Renders the report.
-pub fn markdown(opts: &ValidateOptions, results: &[SceneResult]) -> String {
+/// The report of the other precision, named in each report.
+fn other_precision(precision: Precision) -> &'static str {
+    match precision {
+        Precision::Double => "Every scene in single precision: docs/validation-single.md (`sph validate --precision single`), each row with this report's double-precision value beside it; the 300 s still water in single is docs/still-water-h10-single.md.",
+        Precision::Single => "Every scene in double precision: docs/validation.md (`sph validate`).",
+    }
+}
+
+/// The values of a report's rows by scene and metric, read back from its tables (the rows of
+/// eight cells that [`markdown`] writes; other lines are skipped).
+pub fn values_by_row(report: &str) -> HashMap<(String, String), String> {
+    report
+        .lines()
+        .filter_map(|line| {
+            let cells: Vec<&str> = line
+                .strip_prefix("| ")?
+                .strip_suffix(" |")?
+                .split(" | ")
+                .collect();
+            (cells.len() == 8 && cells[0] != "scene" && !cells[0].starts_with("---"))
+                .then(|| ((cells[0].to_string(), cells[1].to_string()), cells[2].to_string()))
+        })
+        .collect()
+}
+
+/// Renders the report. With `beside` (another report's values, [`values_by_row`]) each row
+/// also gets that report's value of the same scene and metric.
+pub fn markdown(
+    opts: &ValidateOptions,
+    results: &[SceneResult],
+    beside: Option<&HashMap<(String, String), String>>,
+) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "# Validation\n");
+    match opts.precision {
+        Precision::Double => {
+            let _ = writeln!(md, "# Validation\n");
+        }
+        Precision::Single => {
+            let _ = writeln!(md, "# Validation in single precision\n");
+            let _ = writeln!(
+                md,
+                "Every scene of docs/validation.md run with `precision: Single` (docs/theory.md, \"Precision\"): velocities, densities, pressures and the pair terms in `f32`, positions in `f64`. The column \"double\" is the same row's value in docs/validation.md, in double precision.\n"
+            );
+        }
+    }
     let _ = writeln!(
         md,
         "Written by `sph validate`; regenerate it, from the repository root, with\n\n```\n{}\n```\n",
@@ -37,21 +79,37 @@ pub fn markdown(opts: &ValidateOptions, results: &[SceneResult]) -> String {
     for r in results {
         let _ = writeln!(md, "## {}\n", r.name.title());
         let _ = writeln!(md, "{} Wall time: {:.0} s.\n", r.about, r.seconds);
-        let _ = writeln!(
-            md,
-            "| scene | metric | value | reference | source | error | target | met |"
-        );
-        let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+        if beside.is_some() {
+            let _ = writeln!(
+                md,
+                "| scene | metric | value | double | reference | source | error | target | met |"
+            );
+            let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
+        } else {
+            let _ = writeln!(
+                md,
+                "| scene | metric | value | reference | source | error | target | met |"
+            );
+            let _ = writeln!(md, "|---|---|---|---|---|---|---|---|");
+        }
         for x in &r.rows {
             let met = match x.met {
                 Some(true) => "yes",
                 Some(false) => "**no**",
                 None => "",
             };
+            let value = match beside {
+                Some(other) => {
+                    let key = (x.scene.clone(), x.metric.clone());
+                    let theirs = other.get(&key).map_or("(not in it)", String::as_str);
+                    format!("{} | {theirs}", x.value)
+                }
+                None => x.value.clone(),
+            };
             let _ = writeln!(
                 md,
-                "| {} | {} | {} | {} | {} | {} | {} | {} |",
-                x.scene, x.metric, x.value, x.reference, x.source, x.error, x.target, met
+                "| {} | {} | {value} | {} | {} | {} | {} | {} |",
+                x.scene, x.metric, x.reference, x.source, x.error, x.target, met
             );
         }
         let _ = writeln!(md);
@@ -60,7 +118,7 @@ pub fn markdown(opts: &ValidateOptions, results: &[SceneResult]) -> String {
         }
     }
     let _ = writeln!(md, "## Not run by this command yet\n");
-    for line in NOT_RUN {
+    for line in NOT_RUN.iter().copied().chain([other_precision(opts.precision)]) {
         let _ = writeln!(md, "- {line}");
     }
     md
@@ -69,7 +127,8 @@ pub fn markdown(opts: &ValidateOptions, results: &[SceneResult]) -> String {
 #[cfg(test)]
 mod tests {
     use super::super::{Row, SceneName, SceneResult, ValidateOptions};
-    use super::markdown;
+    use super::{markdown, values_by_row};
+    use sph_solver::case::Precision;
     use std::path::PathBuf;
 
     fn row(met: Option<bool>) -> Row {
@@ -89,16 +148,22 @@ mod tests {
         }
     }
 
-    #[test]
-    fn every_row_is_kept_and_a_missed_target_is_marked() {
-        let opts = ValidateOptions {
+    fn options() -> ValidateOptions {
+        ValidateOptions {
             cases_dir: PathBuf::from("cases"),
             refine: 1.0,
+            precision: Precision::Double,
             scenes: vec![SceneName::Dambreak],
             report: PathBuf::from("docs/validation.md"),
             plot_dir: PathBuf::from("docs/validation"),
             command: "sph validate".into(),
-        };
+            beside: None,
+        }
+    }
+
+    #[test]
+    fn every_row_is_kept_and_a_missed_target_is_marked() {
+        let opts = options();
         let results = vec![SceneResult {
             name: SceneName::Dambreak,
             rows: vec![row(Some(false)), row(Some(true)), row(None)],
@@ -106,7 +171,7 @@ mod tests {
             seconds: 1.0,
             about: "about".into(),
         }];
-        let md = markdown(&opts, &results);
+        let md = markdown(&opts, &results, None);
         assert!(md.contains("**1 of 2 targets met.**"), "{md}");
         assert_eq!(
             md.matches("| s | m | 1.1 | 1.0 | src | +10.00 % |").count(),
@@ -118,5 +183,31 @@ mod tests {
         // plots are linked relative to the report's folder
         assert!(md.contains("](validation/front.png)"), "{md}");
         assert!(md.contains("## Not run by this command yet"), "{md}");
+    }
+
+    #[test]
+    fn a_single_report_reads_double_values_back_beside_its_own() {
+        let mut opts = options();
+        let result = |value: &str| {
+            let mut r = row(Some(true));
+            r.value = value.into();
+            vec![SceneResult {
+                name: SceneName::Dambreak,
+                rows: vec![r],
+                plots: vec![],
+                seconds: 1.0,
+                about: "about".into(),
+            }]
+        };
+        let double = markdown(&opts, &result("1.1"), None);
+        let values = values_by_row(&double);
+        assert_eq!(values.len(), 1, "{values:?}");
+        assert_eq!(values[&("s".to_string(), "m".to_string())], "1.1");
+        opts.precision = Precision::Single;
+        let single = markdown(&opts, &result("1.3"), Some(&values));
+        assert!(single.starts_with("# Validation in single precision"), "{single}");
+        assert!(single.contains("| s | m | 1.3 | 1.1 | 1.0 | src |"), "{single}");
+        assert!(single.contains("docs/validation.md (`sph validate`)"), "{single}");
+        assert!(double.contains("docs/validation-single.md"), "{double}");
     }
 }

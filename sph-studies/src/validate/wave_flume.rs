@@ -15,6 +15,7 @@
 //! second harmonic `(2/T_w) int eta e^{-2 i omega t} dt` compares with second-order Stokes
 //! theory (docs/theory.md sections 12.5 to 12.7).
 
+use super::scene::Variant;
 use sph_boundary::motion::wave_number;
 use sph_solver::probe::probe_columns;
 use sph_solver::{build_simulation, Setup};
@@ -66,8 +67,8 @@ impl Complex {
 
 /// The bundled flume, run to the window's end, with the extra gauges; without its damping zone
 /// when `damped` is false.
-pub fn setup(cases_dir: &Path, damped: bool, refine: f64) -> Result<Setup, String> {
-    super::scene::bundled(cases_dir, "wave_flume2d.ron", &changes(damped), refine)
+pub fn setup(cases_dir: &Path, damped: bool, variant: Variant) -> Result<Setup, String> {
+    super::scene::bundled(cases_dir, "wave_flume2d.ron", &changes(damped), variant)
 }
 
 /// The text replacements [`setup`] makes to `cases/wave_flume2d.ron`: the window's end time, the

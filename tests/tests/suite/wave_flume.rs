@@ -21,6 +21,7 @@
 //! `SPH_FLUME_CSV_DIR=DIR` writes each run's gauge series to `DIR/{damped,undamped}.csv` for
 //! `sph plot`.
 
+use sph_studies::validate::scene::Variant;
 use sph_studies::validate::wave_flume::{analyse, crossing_period, linear_k, run, setup, FlumeRun, Pair};
 use sph_studies::validate::wave_flume::{GAUGES, H, T, WINDOW};
 use std::path::Path;
@@ -28,7 +29,7 @@ use std::sync::OnceLock;
 
 fn flume(damped: bool) -> FlumeRun {
     let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases");
-    let r = run(&setup(&cases, damped, 1.0).unwrap()).unwrap_or_else(|e| panic!("{e}"));
+    let r = run(&setup(&cases, damped, Variant::AS_WRITTEN).unwrap()).unwrap_or_else(|e| panic!("{e}"));
     if let Ok(dir) = std::env::var("SPH_FLUME_CSV_DIR") {
         let name = if damped { "damped" } else { "undamped" };
         r.write_csv(&Path::new(&dir).join(format!("{name}.csv"))).unwrap();
