@@ -23,8 +23,8 @@ fn other_precision(precision: Precision) -> &'static str {
     }
 }
 
-/// The values of a report's rows by scene and metric, read back from its tables (the rows of
-/// eight cells that [`markdown`] writes; other lines are skipped).
+/// The values of a report's rows by scene and metric ([`row_key`]), read back from its tables
+/// (the rows of eight cells that [`markdown`] writes; other lines are skipped).
 pub fn values_by_row(report: &str) -> HashMap<(String, String), String> {
     report
         .lines()
@@ -35,9 +35,20 @@ pub fn values_by_row(report: &str) -> HashMap<(String, String), String> {
                 .split(" | ")
                 .collect();
             (cells.len() == 8 && cells[0] != "scene" && !cells[0].starts_with("---"))
-                .then(|| ((cells[0].to_string(), cells[1].to_string()), cells[2].to_string()))
+                .then(|| (row_key(cells[0], cells[1]), cells[2].to_string()))
         })
         .collect()
+}
+
+/// The key that matches a row across reports: its scene, and its metric without the time at
+/// which it was found (`... (at t = 2.270 s)`, `..., t = 1.2673 s`), which is a result of the
+/// run and differs between precisions.
+pub fn row_key(scene: &str, metric: &str) -> (String, String) {
+    let metric = [" (at t = ", ", at t = ", ", t = "]
+        .iter()
+        .find_map(|cut| metric.find(cut).map(|i| &metric[..i]))
+        .unwrap_or(metric);
+    (scene.to_string(), metric.to_string())
 }
 
 /// Renders the report. With `beside` (another report's values, [`values_by_row`]) each row
@@ -100,8 +111,9 @@ pub fn markdown(
             };
             let value = match beside {
                 Some(other) => {
-                    let key = (x.scene.clone(), x.metric.clone());
-                    let theirs = other.get(&key).map_or("(not in it)", String::as_str);
+                    let theirs = other
+                        .get(&row_key(&x.scene, &x.metric))
+                        .map_or("(not in it)", String::as_str);
                     format!("{} | {theirs}", x.value)
                 }
                 None => x.value.clone(),
@@ -127,7 +139,7 @@ pub fn markdown(
 #[cfg(test)]
 mod tests {
     use super::super::{Row, SceneName, SceneResult, ValidateOptions};
-    use super::{markdown, values_by_row};
+    use super::{markdown, row_key, values_by_row};
     use sph_solver::case::Precision;
     use std::path::PathBuf;
 
@@ -203,6 +215,17 @@ mod tests {
         let values = values_by_row(&double);
         assert_eq!(values.len(), 1, "{values:?}");
         assert_eq!(values[&("s".to_string(), "m".to_string())], "1.1");
+        // the time a metric was found at is not part of its key
+        assert_eq!(
+            row_key("s", "peak in period 2 (at t = 2.270 s)"),
+            row_key("s", "peak in period 2 (at t = 2.275 s)")
+        );
+        assert_eq!(
+            row_key("s", "E at one decay time, t = 1.2673 s").1,
+            "E at one decay time"
+        );
+        assert_eq!(row_key("s", "largest error, at t = 0.317 s").1, "largest error");
+        assert_eq!(row_key("s", "period at x = 2 m").1, "period at x = 2 m");
         opts.precision = Precision::Single;
         let single = markdown(&opts, &result("1.3"), Some(&values));
         assert!(single.starts_with("# Validation in single precision"), "{single}");
