@@ -37,7 +37,7 @@ choice! {
         StandingWave => "standing-wave": "The standing wave in a 1 m tank",
         Sloshing => "sloshing": "The rolling tank of SPHERIC benchmark 10",
         TaylorGreen => "taylor-green": "The Taylor-Green vortex",
-        WaveFlume => "wave-flume": "The wave flume (20 s: about 25 min on 2 cores)",
+        WaveFlume => "wave-flume": "The wave flume (20 s: about 19 min on 2 cores)",
     }
 }
 

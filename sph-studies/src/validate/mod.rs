@@ -44,7 +44,7 @@ pub enum SceneName {
     Sloshing,
     /// The Taylor-Green vortex.
     TaylorGreen,
-    /// The wave flume (20 s: about 25 min on 2 cores).
+    /// The wave flume (20 s: about 19 min on 2 cores).
     WaveFlume,
 }
 
