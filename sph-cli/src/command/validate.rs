@@ -5,6 +5,7 @@ use super::{fail, quoted_command};
 use crate::choices::{picked_or_all, PrecisionChoice, ValidateScene};
 use crate::threads::set_threads;
 use sph_solver::case::Precision;
+use sph_studies::validate::scene::Variant;
 use sph_studies::validate::{run_validation, SceneName, ValidateOptions};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -63,8 +64,10 @@ pub fn validate(args: ValidateArgs) -> ExitCode {
     };
     let opts = ValidateOptions {
         cases_dir: args.cases,
-        refine: args.refine,
-        precision,
+        variant: Variant {
+            refine: args.refine,
+            precision,
+        },
         scenes: picked_or_all(&args.scenes, |s| s.0, &SceneName::ALL),
         report: args.report.unwrap_or_else(|| PathBuf::from(report)),
         plot_dir: args.plots.unwrap_or_else(|| PathBuf::from(plots)),

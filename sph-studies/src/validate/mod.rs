@@ -28,7 +28,6 @@ pub mod wave_windows;
 
 pub use row::Row;
 
-use sph_solver::case::Precision;
 use std::path::PathBuf;
 
 /// A validation scene.
@@ -77,10 +76,9 @@ impl SceneName {
 pub struct ValidateOptions {
     /// The folder of the bundled case files.
     pub cases_dir: PathBuf,
-    /// Divides every scene's particle spacing (1: the bundled resolutions).
-    pub refine: f64,
-    /// The precision every scene runs in.
-    pub precision: Precision,
+    /// How every scene departs from its case: its particle spacing divided (1: the bundled
+    /// resolutions) and the precision it runs in.
+    pub variant: scene::Variant,
     /// The scenes to run, in order.
     pub scenes: Vec<SceneName>,
     /// The markdown report to write.
@@ -92,17 +90,6 @@ pub struct ValidateOptions {
     /// Another report (of the other precision) whose value of each row is put beside this
     /// run's ([`report::values_by_row`]).
     pub beside: Option<PathBuf>,
-}
-
-impl ValidateOptions {
-    /// How every scene departs from its case: [`ValidateOptions::refine`] and
-    /// [`ValidateOptions::precision`].
-    pub fn variant(&self) -> scene::Variant {
-        scene::Variant {
-            refine: self.refine,
-            precision: self.precision,
-        }
-    }
 }
 
 /// What one scene gave: its rows, its plots (paths) and its wall time.

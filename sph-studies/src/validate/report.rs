@@ -59,7 +59,7 @@ pub fn markdown(
     beside: Option<&HashMap<(String, String), String>>,
 ) -> String {
     let mut md = String::new();
-    match opts.precision {
+    match opts.variant.precision {
         Precision::Double => {
             let _ = writeln!(md, "# Validation\n");
         }
@@ -67,7 +67,7 @@ pub fn markdown(
             let _ = writeln!(md, "# Validation in single precision\n");
             let _ = writeln!(
                 md,
-                "Every scene of docs/validation.md run with `precision: Single` (docs/theory.md, \"Precision\"): velocities, densities, pressures and the pair terms in `f32`, positions in `f64`. The column \"double\" is the same row's value in docs/validation.md, in double precision.\n"
+                "Every scene of docs/validation.md run with `precision: Single` (docs/theory.md, \"Precision\"): velocities, densities, pressures and the pair terms in `f32`, positions in `f64`.\n"
             );
         }
     }
@@ -81,6 +81,13 @@ pub fn markdown(
         "Every row gives the measured value, the reference value and its source, and the error; where the project set a target for it, the target and whether it is met. Rows that miss their target are kept. The solver is deterministic, so the values do not depend on the machine; the wall times do (this machine's, with {} rayon threads).\n",
         rayon::current_num_threads()
     );
+    if let Some(path) = &opts.beside {
+        let _ = writeln!(
+            md,
+            "Beside each value, the same row's value in {} (rows matched by scene and metric).\n",
+            path.display()
+        );
+    }
     let (all, met) = results
         .iter()
         .flat_map(|r| &r.rows)
@@ -91,9 +98,14 @@ pub fn markdown(
         let _ = writeln!(md, "## {}\n", r.name.title());
         let _ = writeln!(md, "{} Wall time: {:.0} s.\n", r.about, r.seconds);
         if beside.is_some() {
+            // the other report is of the other precision
+            let other = match opts.variant.precision {
+                Precision::Double => "single",
+                Precision::Single => "double",
+            };
             let _ = writeln!(
                 md,
-                "| scene | metric | value | double | reference | source | error | target | met |"
+                "| scene | metric | value | {other} | reference | source | error | target | met |"
             );
             let _ = writeln!(md, "|---|---|---|---|---|---|---|---|---|");
         } else {
@@ -130,7 +142,11 @@ pub fn markdown(
         }
     }
     let _ = writeln!(md, "## Not run by this command yet\n");
-    for line in NOT_RUN.iter().copied().chain([other_precision(opts.precision)]) {
+    for line in NOT_RUN
+        .iter()
+        .copied()
+        .chain([other_precision(opts.variant.precision)])
+    {
         let _ = writeln!(md, "- {line}");
     }
     md
@@ -140,6 +156,7 @@ pub fn markdown(
 mod tests {
     use super::super::{Row, SceneName, SceneResult, ValidateOptions};
     use super::{markdown, row_key, values_by_row};
+    use crate::validate::scene::Variant;
     use sph_solver::case::Precision;
     use std::path::PathBuf;
 
@@ -163,8 +180,7 @@ mod tests {
     fn options() -> ValidateOptions {
         ValidateOptions {
             cases_dir: PathBuf::from("cases"),
-            refine: 1.0,
-            precision: Precision::Double,
+            variant: Variant::AS_WRITTEN,
             scenes: vec![SceneName::Dambreak],
             report: PathBuf::from("docs/validation.md"),
             plot_dir: PathBuf::from("docs/validation"),
@@ -226,8 +242,11 @@ mod tests {
         );
         assert_eq!(row_key("s", "largest error, at t = 0.317 s").1, "largest error");
         assert_eq!(row_key("s", "period at x = 2 m").1, "period at x = 2 m");
-        opts.precision = Precision::Single;
+        opts.variant.precision = Precision::Single;
+        opts.beside = Some(PathBuf::from("docs/validation.md"));
         let single = markdown(&opts, &result("1.3"), Some(&values));
+        assert!(single.contains("| value | double |"), "{single}");
+        assert!(single.contains("value in docs/validation.md"), "{single}");
         assert!(single.starts_with("# Validation in single precision"), "{single}");
         assert!(single.contains("| s | m | 1.3 | 1.1 | 1.0 | src |"), "{single}");
         assert!(single.contains("docs/validation.md (`sph validate`)"), "{single}");

@@ -57,7 +57,7 @@ pub fn hydrostatic(opts: &ValidateOptions) -> Result<SceneResult, String> {
     let mut dp = 0.0;
     for (label, boundary) in [("DBC", "Dbc"), ("mDBC", "Mdbc(velocity: Wall)")] {
         let text = hydrostatic::tank_case(boundary);
-        let s = scene::from_text(&text, "hydrostatic.ron", "hydrostatic", &[], opts.variant())?;
+        let s = scene::from_text(&text, "hydrostatic.ron", "hydrostatic", &[], opts.variant)?;
         dp = s.case().dp;
         let (snap, vmax, _) = hydrostatic::settle(&s)?;
         let m = hydrostatic::measure(&s, &snap, vmax);
@@ -162,7 +162,7 @@ pub fn hydrostatic(opts: &ValidateOptions) -> Result<SceneResult, String> {
 
 /// The dam break's surge front.
 pub fn dambreak(opts: &ValidateOptions) -> Result<SceneResult, String> {
-    let s = scene::bundled(&opts.cases_dir, "dambreak2d_coarse.ron", &[], opts.variant())?;
+    let s = scene::bundled(&opts.cases_dir, "dambreak2d_coarse.ron", &[], opts.variant)?;
     let f = dambreak::fronts(&s)?;
     let scene = "dam break (dambreak2d_coarse)";
     let src = "Koshizuka & Oka (1996), docs/theory.md section 12.2";
@@ -302,7 +302,7 @@ fn dambreak_plots(
 
 /// The rolling tank's lateral pressure against SPHERIC benchmark 10.
 pub fn sloshing(opts: &ValidateOptions) -> Result<SceneResult, String> {
-    let s = scene::bundled(&opts.cases_dir, "sloshing2d.ron", &[], opts.variant())?;
+    let s = scene::bundled(&opts.cases_dir, "sloshing2d.ron", &[], opts.variant)?;
     let l = sloshing::lateral(&s)?;
     let scene = "sloshing (sloshing2d), left wall at 93 mm";
     let src = "SPHERIC test 10, water 93 mm, 100 repeats (second-hand: kimimgo/slosim-agent, vamseeachanta/digitalmodel)";
@@ -360,7 +360,7 @@ pub fn sloshing(opts: &ValidateOptions) -> Result<SceneResult, String> {
 
 /// The standing wave's period.
 pub fn standing_wave(opts: &ValidateOptions) -> Result<SceneResult, String> {
-    let s = scene::bundled(&opts.cases_dir, "standing_wave2d.ron", &[], opts.variant())?;
+    let s = scene::bundled(&opts.cases_dir, "standing_wave2d.ron", &[], opts.variant)?;
     let o = standing_wave::oscillation(&s)?;
     let t1 = standing_wave::linear_period();
     let err = (o.period - t1) / t1;
@@ -406,7 +406,7 @@ pub fn standing_wave(opts: &ValidateOptions) -> Result<SceneResult, String> {
 
 /// The Taylor-Green vortex's decay.
 pub fn taylor_green(opts: &ValidateOptions) -> Result<SceneResult, String> {
-    let s = scene::bundled(&opts.cases_dir, "taylor_green2d.ron", &[], opts.variant())?;
+    let s = scene::bundled(&opts.cases_dir, "taylor_green2d.ron", &[], opts.variant)?;
     let d = taylor_green::decay(&s, 20)?;
     let scene = "Taylor-Green vortex (taylor_green2d)";
     let src = "`e^{2bt}`, `b = -8 pi^2 nu / L^2`, docs/theory.md section 12.4";
@@ -472,7 +472,7 @@ pub fn taylor_green(opts: &ValidateOptions) -> Result<SceneResult, String> {
 /// The wave flume's gauges.
 pub fn wave_flume(opts: &ValidateOptions) -> Result<SceneResult, String> {
     use wave_flume::{analyse, linear_k, stokes_second_amplitude, wavelength, H, T};
-    let s = wave_flume::setup(&opts.cases_dir, true, opts.variant())?;
+    let s = wave_flume::setup(&opts.cases_dir, true, opts.variant)?;
     let r = wave_flume::run(&s)?;
     let (gauges, pairs) = analyse(&r);
     let scene = "wave flume (wave_flume2d)";
