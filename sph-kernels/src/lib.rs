@@ -2,7 +2,9 @@
 //!
 //! The bottom layer of the SPH workspace: a scalar trait ([`Real`]), a dimension trait
 //! ([`Vector`], implemented for glam's `DVec2`, `DVec3`, `Vec2` and `Vec3`), and the smoothing kernels as
-//! zero-sized types ([`WendlandC2`], [`WendlandC4`], [`CubicSpline`]) whose functions inline.
+//! zero-sized types ([`WendlandC2`], [`WendlandC4`], [`CubicSpline`]) whose functions inline,
+//! and [`AnyKernel`], one of them chosen at run time, with [`with_kernel!`] to run code
+//! compiled for the one it holds.
 //!
 //! ## Formulas
 //! With `q = r/h`, support radius `2h` (the DualSPHysics convention):
@@ -49,11 +51,13 @@
 //! ```
 #![warn(missing_docs)]
 
+mod any_kernel;
 mod kernel;
 mod kernels;
 mod real;
 mod vector;
 
+pub use any_kernel::{AnyKernel, BuiltinKernel};
 pub use glam;
 pub use kernel::{Kernel, KernelFn};
 pub use kernels::{CubicSpline, WendlandC2, WendlandC4};

@@ -21,7 +21,7 @@ use crate::viscosity::{Artificial, Inviscid, Laminar, Viscosity};
 use glam::{DVec2, DVec3, Vec2, Vec3};
 use sph_boundary::{Dbc, Mdbc, MdbcVelocity, PressureClone, WallModel, Walls};
 use sph_ddt::{Antuono, DensityDiffusion, Ferrari, Fourtakas, Green, Molteni, NoDiffusion};
-use sph_kernels::{CubicSpline, Kernel, Real, Vector, WendlandC2, WendlandC4};
+use sph_kernels::{with_kernel, BuiltinKernel, Real, Vector};
 
 /// A running simulation, whatever its combination of terms.
 pub trait Simulation: Send {
@@ -52,10 +52,9 @@ pub trait Simulation: Send {
     fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>);
 }
 
-impl<V, K, D, B, Vi> Simulation for Solver<V, K, D, B, Vi>
+impl<V, D, B, Vi> Simulation for Solver<V, D, B, Vi>
 where
     V: Vector,
-    K: Kernel,
     D: DensityDiffusion<V>,
     B: WallModel<V>,
     Vi: Viscosity<V>,
@@ -70,12 +69,12 @@ where
         self.core.diagnostics()
     }
     fn snapshot(&self) -> Snapshot {
-        self.core.snapshot(&self.terms.kernel)
+        with_kernel!(&self.terms.kernel, k => self.core.snapshot(k))
     }
     fn frame(&self) -> Box<dyn Frame + '_> {
         Box::new(LiveFrame {
             core: &self.core,
-            kernel_sum: self.core.kernel_sum_densities(&self.terms.kernel),
+            kernel_sum: with_kernel!(&self.terms.kernel, k => self.core.kernel_sum_densities(k)),
         })
     }
     fn estimate_time_step(&mut self) -> f64 {
@@ -95,14 +94,14 @@ where
     }
     fn sample_probes(&self, probes: &ProbeSettings, out: &mut Vec<Option<f64>>) {
         let t = &self.terms;
-        self.core.sample_probes(&t.kernel, t.viscosity, probes, out)
+        with_kernel!(&t.kernel, k => self.core.sample_probes(k, t.viscosity, probes, out))
     }
     fn describe(&self) -> String {
         format!(
             "{}D {}{} ddt={}{} walls={} viscosity={} gravity={}",
             V::DIM,
             if <V::Real as Real>::SINGLE { "single " } else { "" },
-            K::NAME,
+            self.terms.kernel.name(),
             D::NAME,
             if D::ACTIVE {
                 format!(" (near walls: {:?})", self.terms.ddt.near_wall())
@@ -133,42 +132,34 @@ pub fn build_simulation_from(
     particles: BuiltParticles,
 ) -> Result<Box<dyn Simulation>, SolverError> {
     match (setup.dim(), setup.case().precision) {
-        (2, Precision::Double) => with_kernel::<DVec2>(setup, particles),
-        (_, Precision::Double) => with_kernel::<DVec3>(setup, particles),
-        (2, Precision::Single) => with_kernel::<Vec2>(setup, particles),
-        (_, Precision::Single) => with_kernel::<Vec3>(setup, particles),
+        (2, Precision::Double) => with_ddt::<DVec2>(setup, particles),
+        (_, Precision::Double) => with_ddt::<DVec3>(setup, particles),
+        (2, Precision::Single) => with_ddt::<Vec2>(setup, particles),
+        (_, Precision::Single) => with_ddt::<Vec3>(setup, particles),
     }
 }
 
-fn with_kernel<V: Vector>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
-    match s.case().kernel {
-        KernelKind::WendlandC2 => with_ddt::<V, WendlandC2>(s, p),
-        KernelKind::WendlandC4 => with_ddt::<V, WendlandC4>(s, p),
-        KernelKind::CubicSpline => with_ddt::<V, CubicSpline>(s, p),
-    }
-}
-
-fn with_ddt<V: Vector, K: Kernel>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
+fn with_ddt<V: Vector>(s: &Setup, p: BuiltParticles) -> Result<Box<dyn Simulation>, SolverError> {
     let d = &s.case().ddt;
     let policy = d.policy(&s.case().boundary);
     if d.delta() == 0.0 {
-        return with_walls::<V, K, _>(s, p, NoDiffusion);
+        return with_walls::<V, _>(s, p, NoDiffusion);
     }
     let r = <V::Real as Real>::from_f64;
     let (delta, h, c0) = (r(d.delta()), r(s.h()), r(s.c0()));
     match d.scheme {
-        DdtScheme::None => with_walls::<V, K, _>(s, p, NoDiffusion),
-        DdtScheme::Molteni => with_walls::<V, K, _>(s, p, Molteni::new(delta, h, c0, policy)),
-        DdtScheme::Ferrari => with_walls::<V, K, _>(s, p, Ferrari::new(delta, policy)),
-        DdtScheme::Antuono => with_walls::<V, K, _>(s, p, Antuono::new(delta, h, c0, policy)),
-        DdtScheme::Green => with_walls::<V, K, _>(s, p, Green::new(delta, policy)),
+        DdtScheme::None => with_walls::<V, _>(s, p, NoDiffusion),
+        DdtScheme::Molteni => with_walls::<V, _>(s, p, Molteni::new(delta, h, c0, policy)),
+        DdtScheme::Ferrari => with_walls::<V, _>(s, p, Ferrari::new(delta, policy)),
+        DdtScheme::Antuono => with_walls::<V, _>(s, p, Antuono::new(delta, h, c0, policy)),
+        DdtScheme::Green => with_walls::<V, _>(s, p, Green::new(delta, policy)),
         // Without vertical gravity the hydrostatic correction `rho^H_ab` is exactly zero and
         // Fourtakas is Molteni with the same near-wall policy: the scene does not pay for the
         // series it would evaluate to zero (bitwise the same result, `fourtakas_without_gravity`).
         DdtScheme::Fourtakas | DdtScheme::FourtakasFull if s.g_down() == 0.0 => {
-            with_walls::<V, K, _>(s, p, Molteni::new(delta, h, c0, policy))
+            with_walls::<V, _>(s, p, Molteni::new(delta, h, c0, policy))
         }
-        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, K, _>(
+        DdtScheme::Fourtakas | DdtScheme::FourtakasFull => with_walls::<V, _>(
             s,
             p,
             Fourtakas::new(
@@ -185,18 +176,18 @@ fn with_ddt<V: Vector, K: Kernel>(s: &Setup, p: BuiltParticles) -> Result<Box<dy
     }
 }
 
-fn with_walls<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
+fn with_walls<V: Vector, D: DensityDiffusion<V>>(
     s: &Setup,
     p: BuiltParticles,
     ddt: D,
 ) -> Result<Box<dyn Simulation>, SolverError> {
     if p.wall_pos.is_empty() {
-        return with_viscosity::<V, K, D, _>(s, p, ddt, Walls::None);
+        return with_viscosity::<V, D, _>(s, p, ddt, Walls::None);
     }
     let r = <V::Real as Real>::from_f64;
     let rho0 = r(s.case().rho0);
     match s.case().boundary {
-        BoundaryKind::Dbc => with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Dbc(Dbc { rho0 })),
+        BoundaryKind::Dbc => with_viscosity::<V, D, _>(s, p, ddt, Walls::Dbc(Dbc { rho0 })),
         BoundaryKind::Mdbc {
             velocity,
             det_min,
@@ -221,12 +212,12 @@ fn with_walls<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
                 }
                 m.no_penetration = no_penetration;
             }
-            with_viscosity::<V, K, D, _>(s, p, ddt, Walls::Mdbc(m))
+            with_viscosity::<V, D, _>(s, p, ddt, Walls::Mdbc(m))
         }
     }
 }
 
-fn with_viscosity<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>(
+fn with_viscosity<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>>(
     s: &Setup,
     p: BuiltParticles,
     ddt: D,
@@ -234,9 +225,9 @@ fn with_viscosity<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>
 ) -> Result<Box<dyn Simulation>, SolverError> {
     let r = <V::Real as Real>::from_f64;
     match s.case().viscosity {
-        ViscosityKind::None => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
-        ViscosityKind::Artificial { alpha: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
-        ViscosityKind::Artificial { alpha } => finish::<V, K, D, B, _>(
+        ViscosityKind::None => finish::<V, D, B, _>(s, p, ddt, walls, Inviscid),
+        ViscosityKind::Artificial { alpha: 0.0 } => finish::<V, D, B, _>(s, p, ddt, walls, Inviscid),
+        ViscosityKind::Artificial { alpha } => finish::<V, D, B, _>(
             s,
             p,
             ddt,
@@ -246,15 +237,15 @@ fn with_viscosity<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>>
                 h: r(s.h()),
             },
         ),
-        ViscosityKind::Laminar { nu: 0.0 } => finish::<V, K, D, B, _>(s, p, ddt, walls, Inviscid),
-        ViscosityKind::Laminar { nu } => finish::<V, K, D, B, _>(s, p, ddt, walls, Laminar { nu0: r(nu) }),
+        ViscosityKind::Laminar { nu: 0.0 } => finish::<V, D, B, _>(s, p, ddt, walls, Inviscid),
+        ViscosityKind::Laminar { nu } => finish::<V, D, B, _>(s, p, ddt, walls, Laminar { nu0: r(nu) }),
     }
 }
 
 /// Gravity is not a type choice: it is one vector addition per particle (a zero vector for a
 /// case without gravity), where a type of its own would double the number of force loops
 /// compiled (and the build time) to save that addition.
-fn finish<V, K, D, B, Vi>(
+fn finish<V, D, B, Vi>(
     s: &Setup,
     p: BuiltParticles,
     ddt: D,
@@ -263,15 +254,20 @@ fn finish<V, K, D, B, Vi>(
 ) -> Result<Box<dyn Simulation>, SolverError>
 where
     V: Vector,
-    K: Kernel,
     D: DensityDiffusion<V>,
     B: WallModel<V>,
     Vi: Viscosity<V>,
 {
+    let kernel = match s.case().kernel {
+        KernelKind::WendlandC2 => BuiltinKernel::WendlandC2,
+        KernelKind::WendlandC4 => BuiltinKernel::WendlandC4,
+        KernelKind::CubicSpline => BuiltinKernel::CubicSpline,
+    };
     let gravity = V::from_f64_slice(&s.gravity());
     let (fluid, walls_particles) = particles_from(s, p);
-    let mut solver = Solver::<V, K, D, B, Vi>::new(
+    let mut solver = Solver::<V, D, B, Vi>::new(
         params_of::<V>(s),
+        kernel,
         ddt,
         walls,
         visc,

@@ -24,7 +24,7 @@ use crate::viscosity::{Inviscid, Viscosity};
 use rayon::prelude::*;
 use sph_boundary::{FluidSampler, WallModel, WallView};
 use sph_ddt::{DensityDiffusion, NearWall};
-use sph_kernels::{Kernel, KernelFn, Real, Vector};
+use sph_kernels::{with_kernel, AnyKernel, Kernel, KernelFn, Real, Vector};
 use sph_neighbors::CellGrid;
 
 /// The fluid seen by a wall model (mDBC's ghost nodes read it).
@@ -52,9 +52,10 @@ impl<V: Vector> FluidSampler<V> for FluidNeighbourhood<'_, V> {
 /// Minimum chunk of particles per rayon task.
 const MIN_CHUNK: usize = 256;
 
-impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms<V, K, D, B, Vi> {
-    /// The constants every pair of this evaluation shares.
-    fn pair_terms(&self, core: &Core<V>) -> PairTerms<V, K, D, Vi> {
+impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms<V, D, B, Vi> {
+    /// The constants every pair of this evaluation shares, with the kernel as a value (each
+    /// block of pairs matches it, [`PairBlock::flush`]).
+    fn pair_terms(&self, core: &Core<V>) -> PairTerms<V, AnyKernel<V>, D, Vi> {
         PairTerms {
             kernel: self.kernel,
             eos: core.eos,
@@ -94,18 +95,17 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 grad: &[],
                 rho: ddt_rho,
             };
-            ddt_prepass(
-                &mut self.ddt_gradient,
-                &mut self.neighbours,
-                core,
-                &prepass_terms,
-                &inputs,
-            );
+            let (gradient, list) = (&mut self.ddt_gradient, &mut self.neighbours);
+            // the pre-pass is generic over the kernel: one loop per kernel, matched here
+            with_kernel!(&prepass_terms.kernel, k => {
+                ddt_prepass(gradient, list, core, &prepass_terms.with_kernel(*k), &inputs)
+            });
         }
         // DBC: wall continuity over fluid neighbours
         if core.wall_traits.continuity {
             let m = core.params.mass;
-            wall_continuity(&mut core.walls, &core.fluid, &core.fluid_grid, &self.kernel, m);
+            let (walls, fluid, grid) = (&mut core.walls, &core.fluid, &core.fluid_grid);
+            with_kernel!(&self.kernel, k => wall_continuity(walls, fluid, grid, k, m));
         }
         self.force_loop(core)
     }
@@ -121,20 +121,17 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
             mass: core.params.mass,
         };
         let w = &mut core.walls;
-        self.wall_model.prepare(
-            &self.kernel,
-            WallView {
-                pos: &w.pos,
-                normal: &w.normal,
-                wall_vel: &w.wall_vel,
-                rho: &mut w.rho,
-                vel: &mut w.vel,
-                wall_acc: &w.wall_acc,
-                gravity: core.gravity,
-                weight: &mut w.weight,
-            },
-            &sampler,
-        );
+        let view = WallView {
+            pos: &w.pos,
+            normal: &w.normal,
+            wall_vel: &w.wall_vel,
+            rho: &mut w.rho,
+            vel: &mut w.vel,
+            wall_acc: &w.wall_acc,
+            gravity: core.gravity,
+            weight: &mut w.weight,
+        };
+        with_kernel!(&self.kernel, k => self.wall_model.prepare(k, view, &sampler));
         crate::update::pressures::<V>(&mut w.press, &w.rho, core.eos);
     }
 
@@ -425,7 +422,7 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     gradient: &mut Vec<D::Gradient>,
     list: &mut NeighbourList,
     core: &Core<V>,
-    pt: &PairTerms<V, K, D, Inviscid>,
+    pt: &PairTerms<V, KernelFn<K, V>, D, Inviscid>,
     inputs: &DdtInputs<'_, V, D>,
 ) {
     let fluid = &core.fluid;
@@ -467,7 +464,7 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
 fn prepass_gradient<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     a: usize,
     core: &Core<V>,
-    pt: &PairTerms<V, K, D, Inviscid>,
+    pt: &PairTerms<V, KernelFn<K, V>, D, Inviscid>,
     inputs: &DdtInputs<'_, V, D>,
     mut seen: impl FnMut(usize, usize),
 ) -> (D::Gradient, usize) {

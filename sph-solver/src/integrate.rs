@@ -8,7 +8,7 @@ use crate::update;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{Kernel, KernelFn, Real, Vector};
+use sph_kernels::{with_kernel, Kernel, KernelFn, Real, Vector};
 
 /// What one step did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,7 +21,7 @@ pub struct StepReport {
     pub step: u64,
 }
 
-impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Solver<V, K, D, B, Vi> {
+impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Solver<V, D, B, Vi> {
     /// Advances the state by one variable time step: the integrator's stages on the
     /// [`Core`], with the force evaluations of this solver's terms between them.
     ///
@@ -48,7 +48,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
                 core.verlet(&s, terms.wall_model)?
             }
         };
-        core.finish_step(dt, &terms.kernel)
+        with_kernel!(&terms.kernel, k => core.finish_step(dt, k))
     }
 
     /// The step the next call to [`Solver::step`] would start from, estimated by a force

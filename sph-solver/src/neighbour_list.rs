@@ -172,7 +172,7 @@ mod tests {
         use crate::Solver;
         use sph_boundary::Dbc;
         use sph_ddt::{Antuono, NearWall};
-        use sph_kernels::WendlandC2;
+        use sph_kernels::BuiltinKernel;
         let s = parse_case(
             r#"(
             dimension: 2, dp: 0.05,
@@ -191,8 +191,9 @@ mod tests {
             let p = params_of::<DVec2>(&s);
             let ddt = Antuono::new(0.1, p.h, p.c0, NearWall::SwitchOff);
             let visc = Artificial { alpha: 0.02, h: p.h };
-            Solver::<DVec2, WendlandC2, _, _, _>::new(
+            Solver::<DVec2, _, _, _>::new(
                 p,
+                BuiltinKernel::WendlandC2,
                 ddt,
                 Dbc { rho0: 1000.0 },
                 visc,

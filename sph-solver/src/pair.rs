@@ -22,6 +22,8 @@
 use crate::eos::Tait;
 use crate::viscosity::{ViscPair, Viscosity};
 use sph_ddt::{DdtPair, DensityDiffusion};
+#[cfg(doc)]
+use sph_kernels::AnyKernel;
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
 
 /// The sums of one fluid particle's force loop over its neighbours, each without the particle
@@ -89,10 +91,12 @@ pub(crate) struct PairGeometry<V: Vector> {
     pub inv_r2_eta2: V::Real,
 }
 
-/// The constants every pair of one force evaluation shares.
+/// The constants every pair of one force evaluation shares. The kernel `Kn` is a
+/// [`KernelFn`] where pairs are computed, or the [`AnyKernel`] the solver holds, which a block
+/// of pairs matches once ([`PairTerms::with_kernel`]) before it computes its terms.
 #[derive(Clone, Copy)]
-pub(crate) struct PairTerms<V: Vector, K: Kernel, D, Vi> {
-    pub kernel: KernelFn<K, V>,
+pub(crate) struct PairTerms<V: Vector, Kn, D, Vi> {
+    pub kernel: Kn,
     pub eos: Tait<V::Real>,
     /// `eta^2 = 0.01 h^2`.
     pub eta2: V::Real,
@@ -112,7 +116,21 @@ fn larger<R: Real>(m: R, x: R) -> R {
     }
 }
 
-impl<V, K, D, Vi> PairTerms<V, K, D, Vi>
+impl<V: Vector, Kn, D: Copy, Vi: Copy> PairTerms<V, Kn, D, Vi> {
+    /// The same constants with `kernel`.
+    #[inline(always)]
+    pub fn with_kernel<K2>(&self, kernel: K2) -> PairTerms<V, K2, D, Vi> {
+        PairTerms {
+            kernel,
+            eos: self.eos,
+            eta2: self.eta2,
+            ddt: self.ddt,
+            visc: self.visc,
+        }
+    }
+}
+
+impl<V, K, D, Vi> PairTerms<V, KernelFn<K, V>, D, Vi>
 where
     V: Vector,
     K: Kernel,
@@ -153,7 +171,7 @@ where
     }
 }
 
-impl<V, K, D, Vi> PairTerms<V, K, D, Vi>
+impl<V, K, D, Vi> PairTerms<V, KernelFn<K, V>, D, Vi>
 where
     V: Vector,
     K: Kernel,

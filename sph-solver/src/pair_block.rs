@@ -20,7 +20,7 @@ use crate::viscosity::Viscosity;
 use compaction::compact_avx2;
 use compaction::{compact_scalar, IDX_LEN};
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{Kernel, Real, Vector};
+use sph_kernels::{with_kernel, AnyKernel, Kernel, KernelFn, Real, Vector};
 use std::sync::OnceLock;
 
 mod compaction;
@@ -266,19 +266,20 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     }
 
     /// Adds the block's pairs, neighbours from `src`, to `sums` and empties the block.
-    /// `diffuse` says whether the diffusion term takes these pairs.
+    /// `diffuse` says whether the diffusion term takes these pairs. The kernel is matched here,
+    /// once per block: the pair arithmetic is compiled once per kernel, the loops around the
+    /// blocks once for all three.
     #[inline(always)]
-    pub fn flush<K, D, Vi, S>(
+    pub fn flush<D, Vi, S>(
         &mut self,
         mut sums: PairSums<V>,
-        pt: &PairTerms<V, K, D, Vi>,
+        pt: &PairTerms<V, AnyKernel<V>, D, Vi>,
         a: &Centre<V, G>,
         src: &S,
         diffuse: bool,
         isa: Isa,
     ) -> PairSums<V>
     where
-        K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
         Vi: Viscosity<V>,
         S: NeighbourSource<V, G>,
@@ -300,13 +301,16 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         // `diffuse` (`PairSums::take`): one copy of the pair loop instead of one per value of the
         // flag, for a term computed in vain on the wall pairs of a near-wall policy that keeps
         // walls out of it
-        match isa {
-            Isa::Baseline => self.compute_baseline(pt, a),
-            // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA
-            // (`Isa::widest`).
-            #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => unsafe { self.compute_avx2(pt, a) },
-        }
+        with_kernel!(&pt.kernel, k => {
+            let pt = pt.with_kernel(*k);
+            match isa {
+                Isa::Baseline => self.compute_baseline(&pt, a),
+                // SAFETY: `Isa::Avx2` is only chosen on a processor that has AVX2 and FMA
+                // (`Isa::widest`).
+                #[cfg(target_arch = "x86_64")]
+                Isa::Avx2 => unsafe { self.compute_avx2(&pt, a) },
+            }
+        });
         self.len = 0;
         if S::WALL {
             sums.wall_pairs += len;
@@ -328,7 +332,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     /// the pair loop per combination of terms, not one per place the force loop flushes a block
     /// (compile time).
     #[inline(never)]
-    fn compute_baseline<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
+    fn compute_baseline<K, D, Vi>(&mut self, pt: &PairTerms<V, KernelFn<K, V>, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
@@ -340,7 +344,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     /// [`PairBlock::compute`] compiled for AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn compute_avx2<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
+    unsafe fn compute_avx2<K, D, Vi>(&mut self, pt: &PairTerms<V, KernelFn<K, V>, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,
@@ -351,7 +355,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
 
     /// The terms of every pair in the block, the diffusion term included.
     #[inline(always)]
-    fn compute<K, D, Vi>(&mut self, pt: &PairTerms<V, K, D, Vi>, a: &Centre<V, G>)
+    fn compute<K, D, Vi>(&mut self, pt: &PairTerms<V, KernelFn<K, V>, D, Vi>, a: &Centre<V, G>)
     where
         K: Kernel,
         D: DensityDiffusion<V, Gradient = G>,

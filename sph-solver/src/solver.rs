@@ -9,25 +9,31 @@ use crate::terms::Terms;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{Kernel, KernelFn, Real, Vector};
+use sph_kernels::{with_kernel, AnyKernel, BuiltinKernel, Real, Vector};
 
-/// A weakly-compressible SPH solver for one combination of kernel `K`, density diffusion `D`,
-/// wall model `B` and viscosity `Vi` in the dimension of `V`.
+/// A weakly-compressible SPH solver for one combination of density diffusion `D`, wall model
+/// `B` and viscosity `Vi` in the dimension and precision of `V`, with one of the
+/// [`BuiltinKernel`]s.
 ///
 /// Every combination is its own type, so the force evaluation is compiled for exactly the terms
-/// the scene uses; everything else lives in the [`Core`], compiled once per dimension.
+/// the scene uses; everything else lives in the [`Core`], compiled once per vector type. The
+/// kernel is a value ([`AnyKernel`]): the force loop around the pairs is compiled once for the
+/// three kernels, and each block of up to 64 pairs matches the kernel once and runs the pair
+/// arithmetic compiled for it (docs/performance.md, "What is compiled per scheme").
 #[derive(Debug)]
-pub struct Solver<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> {
+pub struct Solver<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> {
     pub(crate) core: Core<V>,
-    pub(crate) terms: Terms<V, K, D, B, Vi>,
+    pub(crate) terms: Terms<V, D, B, Vi>,
 }
 
-impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Solver<V, K, D, B, Vi> {
-    /// A solver over the given particles, with the body force `gravity` (m/s^2; zero for none).
-    /// Walls are sorted by cell once (they are fixed).
+impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Solver<V, D, B, Vi> {
+    /// A solver over the given particles with `kernel` at the smoothing length `params.h`, with
+    /// the body force `gravity` (m/s^2; zero for none). Walls are sorted by cell once (they are
+    /// fixed).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         params: Params<V>,
+        kernel: BuiltinKernel,
         ddt: D,
         wall_model: B,
         viscosity: Vi,
@@ -35,7 +41,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
         fluid: FluidParticles<V>,
         walls: WallParticles<V>,
     ) -> Result<Self, SolverError> {
-        let kernel = KernelFn::<K, V>::new(params.h);
+        let kernel = AnyKernel::<V>::new(kernel, params.h);
         let traits = WallTraits {
             // a wall model over no wall particles (`Walls::None`) skips the wall loops as one
             // without walls compiles them out
@@ -75,7 +81,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
     }
 
     /// The kernel.
-    pub fn kernel(&self) -> &KernelFn<K, V> {
+    pub fn kernel(&self) -> &AnyKernel<V> {
         &self.terms.kernel
     }
 
@@ -86,7 +92,7 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
         format!(
             "{}D {} {} {} {} true{}",
             V::DIM,
-            K::NAME,
+            self.terms.kernel.name(),
             D::NAME,
             self.terms.wall_model.name(),
             Vi::NAME,
@@ -96,27 +102,27 @@ impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosit
 
     /// The kernel sum at `x` with this solver's kernel ([`Core::kernel_sum_at`]).
     pub fn kernel_sum_at(&self, x: V::Position) -> V::Real {
-        self.core.kernel_sum_at(&self.terms.kernel, x)
+        with_kernel!(&self.terms.kernel, k => self.core.kernel_sum_at(k, x))
     }
 
     /// The pressure at `x` ([`Core::pressure_at`]).
     pub fn pressure_at(&self, x: V::Position) -> Option<V::Real> {
-        self.core.pressure_at(&self.terms.kernel, x)
+        with_kernel!(&self.terms.kernel, k => self.core.pressure_at(k, x))
     }
 
     /// The velocity at `x` ([`Core::velocity_at`]).
     pub fn velocity_at(&self, x: V::Position) -> Option<V> {
-        self.core.velocity_at(&self.terms.kernel, x)
+        with_kernel!(&self.terms.kernel, k => self.core.velocity_at(k, x))
     }
 
     /// The free-surface height on the vertical line at `at` ([`Core::surface_elevation`]).
     pub fn surface_elevation(&self, at: &[f64], from: f64, to: f64) -> Option<f64> {
-        self.core.surface_elevation(&self.terms.kernel, at, from, to)
+        with_kernel!(&self.terms.kernel, k => self.core.surface_elevation(k, at, from, to))
     }
 
     /// The force of the fluid on wall group `group` ([`Core::wall_group_force`]).
     pub fn wall_group_force(&self, group: u32) -> V {
-        self.core
-            .wall_group_force(&self.terms.kernel, self.terms.viscosity, group)
+        let visc = self.terms.viscosity;
+        with_kernel!(&self.terms.kernel, k => self.core.wall_group_force(k, visc, group))
     }
 }

@@ -6,13 +6,15 @@ use crate::pair_block::Isa;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{Kernel, KernelFn, Real, Vector};
+use sph_kernels::{AnyKernel, Real, Vector};
 
-/// The terms a [`Solver`](crate::Solver) is generic over, and what only they use: the
-/// diffusion pre-pass's gradients and neighbour list, and the diffused densities.
+/// The terms of a [`Solver`](crate::Solver), and what only they use: the diffusion pre-pass's
+/// gradients and neighbour list, and the diffused densities. The solver is generic over the
+/// diffusion, wall model and viscosity; the kernel is a value, matched where a block of pairs
+/// is computed (`pair_block.rs`) and where a loop over particles starts.
 #[derive(Debug)]
-pub(crate) struct Terms<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> {
-    pub kernel: KernelFn<K, V>,
+pub(crate) struct Terms<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> {
+    pub kernel: AnyKernel<V>,
     pub ddt: D,
     pub wall_model: B,
     pub viscosity: Vi,
@@ -27,9 +29,9 @@ pub(crate) struct Terms<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallMod
     pub isa: Isa,
 }
 
-impl<V: Vector, K: Kernel, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms<V, K, D, B, Vi> {
+impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms<V, D, B, Vi> {
     /// The terms for `n` fluid particles, with the buffers their scheme needs.
-    pub fn new(kernel: KernelFn<K, V>, ddt: D, wall_model: B, viscosity: Vi, n: usize) -> Self {
+    pub fn new(kernel: AnyKernel<V>, ddt: D, wall_model: B, viscosity: Vi, n: usize) -> Self {
         Self {
             kernel,
             ddt,

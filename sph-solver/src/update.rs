@@ -1,9 +1,9 @@
 //! The parallel per-particle loops of a step that need only the vector type (and, for the
 //! walls, the wall model), as free functions.
 //!
-//! A closure written inside a method of `Solver<V, K, D, B, Vi, G>` is a distinct type for each
-//! of the solver's instantiations (216 of them: dimension x kernel x diffusion x walls x
-//! viscosity), and with it every rayon pipeline it runs through: most of `sph-solver`'s build
+//! A closure written inside a method of `Solver<V, D, B, Vi>` is a distinct type for each of
+//! the solver's instantiations (72 of them: vector type x diffusion x viscosity, the walls one
+//! enum and the kernel a value), and with it every rayon pipeline it runs through: most of `sph-solver`'s build
 //! time was those copies (`cargo llvm-lines`: rayon's job and bridge machinery, 60 % of the
 //! crate's LLVM IR). Written here, generic over `V` only, each loop is compiled once per
 //! dimension. The arithmetic is the one the methods had, in the same order, so results are

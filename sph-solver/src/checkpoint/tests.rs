@@ -13,7 +13,7 @@ use glam::DVec2;
 use proptest::prelude::*;
 use sph_boundary::{Dbc, Walls};
 use sph_ddt::NoDiffusion;
-use sph_kernels::WendlandC2;
+use sph_kernels::BuiltinKernel;
 
 /// A tank (group 0) and a paddle that oscillates along x (group 1): 60 fluid particles.
 const CASE: &str = r#"(
@@ -28,7 +28,7 @@ const CASE: &str = r#"(
     ),
 )"#;
 
-type Tiny = Solver<DVec2, WendlandC2, NoDiffusion, Walls<f64>, Artificial<f64>>;
+type Tiny = Solver<DVec2, NoDiffusion, Walls<f64>, Artificial<f64>>;
 
 fn setup() -> Setup {
     parse_case(CASE, "tiny.ron", "tiny").expect("the test case parses")
@@ -48,6 +48,7 @@ fn fresh(s: &Setup) -> Tiny {
     );
     let mut solver = Tiny::new(
         params_of(s),
+        BuiltinKernel::WendlandC2,
         NoDiffusion,
         Walls::Dbc(Dbc { rho0: s.case().rho0 }),
         Artificial {

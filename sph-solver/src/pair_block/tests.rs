@@ -7,7 +7,7 @@ use glam::{DVec2, DVec3, Vec2, Vec3};
 use proptest::prelude::Rng;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 use sph_ddt::{Antuono, Fourtakas, NearWall};
-use sph_kernels::{KernelFn, WendlandC2};
+use sph_kernels::{AnyKernel, BuiltinKernel};
 
 /// A fixed pseudo-random sequence in `[0, 1)` (proptest's deterministic generator), so the
 /// test needs no seed.
@@ -49,8 +49,9 @@ impl<V: Vector, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
 
 /// Offers `n` random candidates around `x` to a block in rows of the given lengths (longer
 /// than a block, so it flushes inside a row), then the same candidates one by one to the
-/// pair-by-pair loop, and compares the sums, for every instruction set this processor has. The
-/// positions are double precision whatever `V`'s (`Vector::Position`), as the solver's.
+/// pair-by-pair loop, and compares the sums, for every kernel (the block matches the solver's,
+/// [`PairBlock::flush`]) and every instruction set this processor has. The positions are double
+/// precision whatever `V`'s (`Vector::Position`), as the solver's.
 fn block_matches_pair_loop<V, D, Vi>(
     ddt: D,
     visc: Vi,
@@ -61,86 +62,91 @@ fn block_matches_pair_loop<V, D, Vi>(
     D: DensityDiffusion<V>,
     Vi: Viscosity<V>,
 {
-    let r = <V::Real as Real>::from_f64;
-    let h = 0.03;
-    let kernel = KernelFn::<WendlandC2, V>::new(r(h));
-    let pt = PairTerms {
-        kernel,
-        eos: Tait::new(r(1000.0), r(40.0)),
-        eta2: r(0.01 * h * h),
-        ddt,
-        visc,
-    };
-    let cutoff2 = kernel.support_squared();
-    let mut rng = Random::new();
-    let n: usize = rows.iter().sum();
-    type P<V> = <V as Vector>::Position;
-    let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
-    // candidates in a cube of side 3 * 2h around x: about a sixth inside the support in 3D
-    let pos: Vec<P<V>> = (0..n)
-        .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
-        .collect();
-    let f = Fields::<V, D::Gradient> {
-        vel: (0..n).map(|_| V::from_fn(|_| r(rng.next() - 0.5))).collect(),
-        rho: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
-        press: (0..n).map(|_| r(1e4 * rng.next())).collect(),
-        weight: (0..n).map(|_| r(0.5 + rng.next())).collect(),
-        rho_ddt: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
-        grad: (0..n).map(|_| grad(&mut rng)).collect(),
-    };
-    let centre = Centre {
-        vel: V::from_fn(|_| r(0.1)),
-        rho: r(1001.0),
-        inv_rho: r(1.0) / r(1001.0),
-        press: r(5e3),
-        c: pt.eos.sound_speed(r(1001.0)),
-        rho_ddt: r(1000.5),
-        grad: grad(&mut rng),
-    };
-    let skip = 5;
-    let mut expected = PairSums::ZERO;
-    let mut pairs = 0;
-    for (b, &xb) in pos.iter().enumerate() {
-        let r_ab = V::from_position(x - xb);
-        let r2 = r_ab.length_squared();
-        if r2 < cutoff2 && b != skip {
-            let (nb, rho_ddt) = f.neighbour(b);
-            let t = pt.term(&centre, &nb, pt.geometry(r_ab, r2), rho_ddt);
-            expected = expected.take::<D, Vi>(&t, true);
-            pairs += 1;
-        }
-    }
-    assert!(
-        pairs > 2 * BLOCK,
-        "{pairs} pairs: the block must fill and flush more than once"
-    );
-    let mut isas = vec![Isa::Baseline];
-    if Isa::widest() != Isa::Baseline {
-        isas.push(Isa::widest());
-    }
-    for isa in isas {
-        let mut block = PairBlock::<V, D::Gradient>::new();
-        let mut sums = PairSums::ZERO;
-        let mut start = 0;
-        let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
-            blk.fill_offsets(x, &pos);
-            blk.flush(s, &pt, &centre, &f, true, isa)
+    for which in BuiltinKernel::ALL {
+        let r = <V::Real as Real>::from_f64;
+        let h = 0.03;
+        let kernel = AnyKernel::<V>::new(which, r(h));
+        let pt = PairTerms {
+            kernel,
+            eos: Tait::new(r(1000.0), r(40.0)),
+            eta2: r(0.01 * h * h),
+            ddt,
+            visc,
         };
-        let mut flush = flush;
-        for &len in rows {
-            let row = &pos[start..start + len];
-            sums = block.offer_row(sums, x, row, start, cutoff2, skip, isa, &mut flush);
-            start += len;
-        }
-        sums = flush(&mut block, sums);
-        let bits = |s: &PairSums<V>| {
-            let bits = |x: V::Real| x.to_f64().to_bits();
-            let mut v: Vec<u64> = (0..V::DIM).map(|d| bits(s.acc.get(d))).collect();
-            v.extend([bits(s.cont), bits(s.diff), bits(s.vmax)]);
-            v
+        let cutoff2 = kernel.support_squared();
+        let mut rng = Random::new();
+        let n: usize = rows.iter().sum();
+        type P<V> = <V as Vector>::Position;
+        let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
+        // candidates in a cube of side 3 * 2h around x: about a sixth inside the support in 3D
+        let pos: Vec<P<V>> = (0..n)
+            .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
+            .collect();
+        let f = Fields::<V, D::Gradient> {
+            vel: (0..n).map(|_| V::from_fn(|_| r(rng.next() - 0.5))).collect(),
+            rho: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
+            press: (0..n).map(|_| r(1e4 * rng.next())).collect(),
+            weight: (0..n).map(|_| r(0.5 + rng.next())).collect(),
+            rho_ddt: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
+            grad: (0..n).map(|_| grad(&mut rng)).collect(),
         };
-        assert_eq!(bits(&sums), bits(&expected), "{isa:?}");
-        assert!(expected.diff != V::Real::ZERO && expected.cont != V::Real::ZERO);
+        let centre = Centre {
+            vel: V::from_fn(|_| r(0.1)),
+            rho: r(1001.0),
+            inv_rho: r(1.0) / r(1001.0),
+            press: r(5e3),
+            c: pt.eos.sound_speed(r(1001.0)),
+            rho_ddt: r(1000.5),
+            grad: grad(&mut rng),
+        };
+        let skip = 5;
+        let mut expected = PairSums::ZERO;
+        let mut pairs = 0;
+        for (b, &xb) in pos.iter().enumerate() {
+            let r_ab = V::from_position(x - xb);
+            let r2 = r_ab.length_squared();
+            if r2 < cutoff2 && b != skip {
+                let (nb, rho_ddt) = f.neighbour(b);
+                let t = with_kernel!(&kernel, k => {
+                    let pt = pt.with_kernel(*k);
+                    pt.term(&centre, &nb, pt.geometry(r_ab, r2), rho_ddt)
+                });
+                expected = expected.take::<D, Vi>(&t, true);
+                pairs += 1;
+            }
+        }
+        assert!(
+            pairs > 2 * BLOCK,
+            "{pairs} pairs: the block must fill and flush more than once"
+        );
+        let mut isas = vec![Isa::Baseline];
+        if Isa::widest() != Isa::Baseline {
+            isas.push(Isa::widest());
+        }
+        for isa in isas {
+            let mut block = PairBlock::<V, D::Gradient>::new();
+            let mut sums = PairSums::ZERO;
+            let mut start = 0;
+            let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+                blk.fill_offsets(x, &pos);
+                blk.flush(s, &pt, &centre, &f, true, isa)
+            };
+            let mut flush = flush;
+            for &len in rows {
+                let row = &pos[start..start + len];
+                sums = block.offer_row(sums, x, row, start, cutoff2, skip, isa, &mut flush);
+                start += len;
+            }
+            sums = flush(&mut block, sums);
+            let bits = |s: &PairSums<V>| {
+                let bits = |x: V::Real| x.to_f64().to_bits();
+                let mut v: Vec<u64> = (0..V::DIM).map(|d| bits(s.acc.get(d))).collect();
+                v.extend([bits(s.cont), bits(s.diff), bits(s.vmax)]);
+                v
+            };
+            assert_eq!(bits(&sums), bits(&expected), "{which:?} {isa:?}");
+            assert!(expected.diff != V::Real::ZERO && expected.cont != V::Real::ZERO);
+        }
     }
 }
 

@@ -12,9 +12,9 @@ use crate::{Simulation, Solver};
 use glam::{DVec2, DVec3};
 use sph_boundary::NoWalls;
 use sph_ddt::NoDiffusion;
-use sph_kernels::{Vector, WendlandC2};
+use sph_kernels::{BuiltinKernel, Vector};
 
-type Still<V> = Solver<V, WendlandC2, NoDiffusion, NoWalls, Inviscid>;
+type Still<V> = Solver<V, NoDiffusion, NoWalls, Inviscid>;
 
 const RHO0_G: f64 = 1000.0 * 9.81;
 const DP: f64 = 0.05;
@@ -41,6 +41,7 @@ fn setup(dim: usize, extra: &str) -> Setup {
 fn solver<V: Vector<Real = f64>>(s: &Setup) -> Still<V> {
     Solver::new(
         params_of(s),
+        BuiltinKernel::WendlandC2,
         NoDiffusion,
         NoWalls,
         Inviscid,
@@ -285,7 +286,7 @@ fn probe_errors_name_the_field_and_its_line() {
 #[test]
 fn attached_probes_follow_their_wall_group() {
     use sph_boundary::{Dbc, Walls};
-    type Moving = Solver<DVec2, WendlandC2, NoDiffusion, Walls<f64>, Inviscid>;
+    type Moving = Solver<DVec2, NoDiffusion, Walls<f64>, Inviscid>;
     let text = |motion: &str| {
         format!(
             "(\n    dimension: 2, dp: {DP},\n    sound_speed: CoefSound(coef: 20.0),\n    \
@@ -300,6 +301,7 @@ fn attached_probes_follow_their_wall_group() {
         let s = parse_case(&text(motion), "m.ron", "m").unwrap();
         let mut solver: Moving = Solver::new(
             params_of(&s),
+            BuiltinKernel::WendlandC2,
             NoDiffusion,
             Walls::Dbc(Dbc { rho0: 1000.0 }),
             Inviscid,
