@@ -16,7 +16,7 @@
 
 use crate::neighbour_list::{initial_stride, keeps_list, NeighbourList};
 use crate::pair::{Centre, Neighbour, PairSums, PairTerms};
-use crate::pair_block::{Isa, NeighbourSource, PairBlock};
+use crate::pair_block::{offer_neighbours, NeighbourSource, PairBlock};
 use crate::particles::{FluidParticles, WallParticles};
 use crate::solver_core::{Core, EvalStats};
 use crate::terms::Terms;
@@ -256,58 +256,6 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
             max_acc: max_acc2.sqrt(),
             max_visc,
             argmax_acc: argmax,
-        }
-    }
-}
-
-/// Offers the neighbours of `x` in `grid` (over the sorted `positions`), except `skip`, to
-/// `block`, flushing it through `flush` whenever it fills and at the end: the candidates of each row of cells
-/// with their cut-off test as a mask ([`PairBlock::offer_row`]), or on a periodic grid the
-/// neighbours its query finds.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn offer_neighbours<V: Vector, G: Copy + Default, F>(
-    block: &mut PairBlock<V, G>,
-    sums: PairSums<V>,
-    grid: &CellGrid<V>,
-    x: V::Position,
-    positions: &[V::Position],
-    skip: usize,
-    isa: Isa,
-    mut flush: F,
-) -> PairSums<V>
-where
-    F: FnMut(&mut PairBlock<V, G>, PairSums<V>) -> PairSums<V>,
-{
-    let cutoff2 = grid.cutoff_squared();
-    let mut flush_rows = |blk: &mut PairBlock<V, G>, s| {
-        blk.fill_offsets(x, positions);
-        flush(blk, s)
-    };
-    let rows = grid.fold_rows(x, sums, |s, start, end| {
-        block.offer_row(
-            s,
-            x,
-            &positions[start..end],
-            start,
-            cutoff2,
-            skip,
-            isa,
-            &mut flush_rows,
-        )
-    });
-    let rows = rows.map(|s| flush_rows(block, s));
-    match rows {
-        Some(sums) => sums,
-        None => {
-            let s = grid.fold_neighbors(x, positions, sums, |s, b, r_ab, r2| {
-                if block.offer(b, r_ab, r2, b != skip) {
-                    flush(block, s)
-                } else {
-                    s
-                }
-            });
-            flush(block, s)
         }
     }
 }

@@ -13,6 +13,7 @@
 //!
 //! Computed when asked (for output), not in the time step.
 
+use crate::pair_block::{offer_neighbours, Isa, PairBlock};
 use crate::solver_core::Core;
 use rayon::prelude::*;
 use sph_kernels::{Kernel, KernelFn, Real, Vector};
@@ -45,17 +46,53 @@ impl<V: Vector> Core<V> {
     /// The kernel-sum density (see the module) of every active fluid particle, in the solver's
     /// order (that of [`Core::snapshot`]), then of every wall particle where the wall model
     /// has them. Each value is a gather of its own, so the result does not depend on the
-    /// number of threads.
+    /// number of threads. The neighbours are taken as the force loop takes them, in blocks
+    /// (`pair_block.rs`: a row's distances in SIMD lanes, the candidates inside the support
+    /// compacted without a branch, then the kernel's values), and summed in the order
+    /// [`Core::kernel_sum_density_at`] sums them: the same values, bit for bit.
     pub fn kernel_sum_densities<K: Kernel>(&self, kernel: &KernelFn<K, V>) -> Vec<f64> {
         let n = self.fluid.n_active;
         let fluid = &self.fluid.pos[..n];
         let walls = self.wall_pos();
+        let isa = Isa::current();
         let mut out = Vec::with_capacity(n + walls.len());
         fluid
             .par_iter()
             .chain(walls.par_iter())
-            .map(|&x| self.kernel_sum_density_at(kernel, x).to_f64())
+            .map_init(PairBlock::<V, ()>::new, |block, &x| {
+                self.kernel_sum_in_blocks(block, kernel, x, isa).to_f64()
+            })
             .collect_into_vec(&mut out);
         out
     }
+
+    /// [`Core::kernel_sum_density_at`] through a block of pairs.
+    fn kernel_sum_in_blocks<K: Kernel>(
+        &self,
+        block: &mut PairBlock<V, ()>,
+        kernel: &KernelFn<K, V>,
+        x: V::Position,
+        isa: Isa,
+    ) -> V::Real {
+        let zero = V::Real::ZERO;
+        let m = self.params.mass;
+        let fluid = &self.fluid.pos[..self.fluid.n_active];
+        let grid = &self.fluid_grid;
+        let no_skip = usize::MAX;
+        let fluid_sum = offer_neighbours(block, zero, grid, x, fluid, no_skip, isa, |blk, s| {
+            blk.flush_kernel_sum(s, kernel, None)
+        }) * m;
+        if !self.wall_traits.present || self.walls.is_empty() {
+            return fluid_sum;
+        }
+        let w = &self.walls;
+        let weights = Some(&w.weight[..]);
+        let wall_sum = offer_neighbours(block, zero, &self.wall_grid, x, &w.pos, no_skip, isa, |blk, s| {
+            blk.flush_kernel_sum(s, kernel, weights)
+        });
+        fluid_sum + wall_sum * m
+    }
 }
+
+#[cfg(test)]
+mod tests;

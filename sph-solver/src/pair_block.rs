@@ -21,6 +21,7 @@ use compaction::compact_avx2;
 use compaction::{compact_scalar, IDX_LEN};
 use sph_ddt::DensityDiffusion;
 use sph_kernels::{with_kernel, AnyKernel, Kernel, KernelFn, Real, Vector};
+use sph_neighbors::CellGrid;
 use std::sync::OnceLock;
 
 mod compaction;
@@ -204,12 +205,13 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
     /// The distances are computed in lanes, then the neighbours' indices written without a
     /// branch; the offsets are computed again when the block is flushed
     /// ([`PairBlock::fill_offsets`], with the same operations, so the same bits). A full block
-    /// is passed to `flush` with the sums, which returns them with its pairs added.
+    /// is passed to `flush` with the sums `S` (the force loop's [`PairSums`], or a kernel sum),
+    /// which returns them with its pairs added.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    pub fn offer_row<F>(
+    pub fn offer_row<S, F>(
         &mut self,
-        mut sums: PairSums<V>,
+        mut sums: S,
         x: V::Position,
         row: &[V::Position],
         start: usize,
@@ -217,9 +219,9 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         skip: usize,
         isa: Isa,
         mut flush: F,
-    ) -> PairSums<V>
+    ) -> S
     where
-        F: FnMut(&mut Self, PairSums<V>) -> PairSums<V>,
+        F: FnMut(&mut Self, S) -> S,
     {
         for (c, chunk) in row.chunks(BLOCK).enumerate() {
             distances::<V>(&mut self.candidate_r2, x, chunk, isa);
@@ -263,6 +265,37 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             put(&mut self.r, i, r_ab);
             self.r2[i] = r_ab.length_squared();
         }
+    }
+
+    /// Adds `w_b W(|r_ab|)` of the block's neighbours `b` to `sum`, one after another in the
+    /// block's order, and empties the block (the kernel-sum densities, `kernel_sum_density.rs`):
+    /// `w_b` from `weights`, or 1 (not multiplied) without. The kernel's values are computed first,
+    /// in one loop without a dependence between its iterations.
+    #[inline(always)]
+    pub fn flush_kernel_sum<K: Kernel>(
+        &mut self,
+        mut sum: V::Real,
+        kernel: &KernelFn<K, V>,
+        weights: Option<&[V::Real]>,
+    ) -> V::Real {
+        let len = self.len;
+        for (w, &r2) in self.t_cont[..len].iter_mut().zip(&self.r2[..len]) {
+            *w = kernel.value(r2.sqrt());
+        }
+        match weights {
+            None => {
+                for &w in &self.t_cont[..len] {
+                    sum += w;
+                }
+            }
+            Some(weights) => {
+                for (&w, &b) in self.t_cont[..len].iter().zip(&self.idx[..len]) {
+                    sum += weights[b as usize] * w;
+                }
+            }
+        }
+        self.len = 0;
+        sum
     }
 
     /// Adds the block's pairs, neighbours from `src`, to `sums` and empties the block.
@@ -383,6 +416,58 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             self.t_cont[i] = t.cont;
             self.t_diff[i] = t.diff;
             self.t_vr[i] = t.vr;
+        }
+    }
+}
+
+/// Offers the neighbours of `x` in `grid` (over the sorted `positions`), except `skip`, to
+/// `block`, flushing it through `flush` whenever it fills and at the end: the candidates of each row of cells
+/// with their cut-off test as a mask ([`PairBlock::offer_row`]), or on a periodic grid the
+/// neighbours its query finds.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn offer_neighbours<V: Vector, G: Copy + Default, S: Copy, F>(
+    block: &mut PairBlock<V, G>,
+    sums: S,
+    grid: &CellGrid<V>,
+    x: V::Position,
+    positions: &[V::Position],
+    skip: usize,
+    isa: Isa,
+    mut flush: F,
+) -> S
+where
+    F: FnMut(&mut PairBlock<V, G>, S) -> S,
+{
+    let cutoff2 = grid.cutoff_squared();
+    let mut flush_rows = |blk: &mut PairBlock<V, G>, s| {
+        blk.fill_offsets(x, positions);
+        flush(blk, s)
+    };
+    let rows = grid.fold_rows(x, sums, |s, start, end| {
+        block.offer_row(
+            s,
+            x,
+            &positions[start..end],
+            start,
+            cutoff2,
+            skip,
+            isa,
+            &mut flush_rows,
+        )
+    });
+    let rows = rows.map(|s| flush_rows(block, s));
+    match rows {
+        Some(sums) => sums,
+        None => {
+            let s = grid.fold_neighbors(x, positions, sums, |s, b, r_ab, r2| {
+                if block.offer(b, r_ab, r2, b != skip) {
+                    flush(block, s)
+                } else {
+                    s
+                }
+            });
+            flush(block, s)
         }
     }
 }
