@@ -4,11 +4,12 @@
 //! the Tait equation of state, artificial and laminar viscosity, density diffusion, DBC walls,
 //! symplectic and Verlet time stepping with a CFL-limited variable step, in 2D and 3D.
 //!
-//! [`Solver`] is generic over the kernel, the density diffusion scheme, the wall model and the
-//! viscosity, so each combination is its own compiled force loop and a term the scene does not
-//! use costs nothing; the rest of a step (integration, sorting, walls, output, checkpoints) is
-//! the [`Core`], compiled once per dimension. [`build_simulation`] turns a case file's runtime choices
-//! into that type once, at the top.
+//! [`Solver`] is generic over the density diffusion scheme, the wall model and the viscosity,
+//! so each combination is its own compiled force loop and a term the scene does not use costs
+//! nothing; the kernel is a value ([`sph_kernels::AnyKernel`]) that each block of pairs matches
+//! once, to run the pair arithmetic compiled for it. The rest of a step (integration, sorting,
+//! walls, output, checkpoints) is the [`Core`], compiled once per vector type.
+//! [`build_simulation`] turns a case file's runtime choices into that type once, at the top.
 //!
 //! ## Example
 //! ```
