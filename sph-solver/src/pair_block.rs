@@ -279,6 +279,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
         weights: Option<&[V::Real]>,
     ) -> V::Real {
         let len = self.len;
+        // the kernel's values go in the continuity term's array, which a kernel sum does not use
         for (w, &r2) in self.t_cont[..len].iter_mut().zip(&self.r2[..len]) {
             *w = kernel.value(r2.sqrt());
         }
