@@ -36,6 +36,7 @@
 pub mod case;
 mod checkpoint;
 mod damping;
+mod density_low;
 mod diagnostics;
 mod dispatch;
 mod eos;

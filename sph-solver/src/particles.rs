@@ -1,6 +1,17 @@
 //! Particle state as structure-of-arrays.
 
+use crate::density_low::keeps_low_part;
 use sph_kernels::{Real, Vector};
+
+/// `n` zero low parts of the densities where `R` keeps them, none in double
+/// (`density_low.rs`).
+fn low_parts<R: Real>(n: usize) -> Vec<R> {
+    if keeps_low_part::<R>() {
+        vec![R::ZERO; n]
+    } else {
+        Vec::new()
+    }
+}
 
 /// The fluid particles. After every sort, particles `0..n_active` are the active ones, ordered by
 /// cell; excluded particles follow and are never touched again.
@@ -28,6 +39,11 @@ pub struct FluidParticles<V: Vector> {
     pub vel_saved: Vec<V>,
     /// Saved densities (symplectic: level n; Verlet: level n-1).
     pub rho_saved: Vec<V::Real>,
+    /// The low parts of `rho` (`density_low.rs`): in single precision, a particle's density is
+    /// `rho + rho_lo`; empty in double.
+    pub rho_lo: Vec<V::Real>,
+    /// The low parts of `rho_saved`, as `rho_lo`.
+    pub rho_saved_lo: Vec<V::Real>,
     /// Number of active particles.
     pub n_active: usize,
 }
@@ -45,6 +61,8 @@ impl<V: Vector> FluidParticles<V> {
             pos_saved: pos.clone(),
             vel_saved: vel.clone(),
             rho_saved: rho.clone(),
+            rho_lo: low_parts::<V::Real>(n),
+            rho_saved_lo: low_parts::<V::Real>(n),
             pos,
             vel,
             rho,
@@ -83,6 +101,11 @@ pub struct WallParticles<V: Vector> {
     pub drho: Vec<V::Real>,
     /// Saved densities (as for the fluid).
     pub rho_saved: Vec<V::Real>,
+    /// The low parts of `rho` and `rho_saved`, as the fluid's; empty in double. Only DBC's
+    /// continuity updates them (mDBC sets the densities from the fluid at every evaluation).
+    pub rho_lo: Vec<V::Real>,
+    /// The low parts of `rho_saved`.
+    pub rho_saved_lo: Vec<V::Real>,
     /// Stable identifiers, numbered after the fluid's.
     pub id: Vec<u32>,
     /// Vector to each particle's mDBC ghost node (zero where there is none); empty without mDBC.
@@ -115,6 +138,8 @@ impl<V: Vector> WallParticles<V> {
             press: vec![Default::default(); n],
             drho: vec![Default::default(); n],
             rho_saved: rho.clone(),
+            rho_lo: low_parts::<V::Real>(n),
+            rho_saved_lo: low_parts::<V::Real>(n),
             id: (first_id..first_id + n as u32).collect(),
             pos0: Vec::new(),
             normal0: Vec::new(),

@@ -211,6 +211,10 @@ impl<V: Vector> Core<V> {
         permute(order, &mut w.vel, &mut sc.vec);
         permute(order, &mut w.rho, &mut sc.real);
         permute(order, &mut w.rho_saved, &mut sc.real);
+        if !w.rho_lo.is_empty() {
+            permute(order, &mut w.rho_lo, &mut sc.real);
+            permute(order, &mut w.rho_saved_lo, &mut sc.real);
+        }
         permute(order, &mut w.id, &mut sc.index);
         permute(order, &mut w.group, &mut sc.index);
         permute(order, &mut w.weight, &mut sc.real);
@@ -273,6 +277,11 @@ impl<V: Vector> Core<V> {
         permute(order, &mut f.vel_saved, &mut f.acc);
         permute(order, &mut f.rho, &mut f.drho);
         permute(order, &mut f.rho_saved, &mut f.drho);
+        // the densities' low parts, kept in single precision only (`density_low.rs`)
+        if !f.rho_lo.is_empty() {
+            permute(order, &mut f.rho_lo, &mut f.drho);
+            permute(order, &mut f.rho_saved_lo, &mut f.drho);
+        }
         permute(order, &mut f.id, &mut sc.index);
         permute(order, &mut f.excluded, &mut sc.flag);
         f.n_active = self.fluid_grid.n_active();

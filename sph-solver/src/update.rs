@@ -10,6 +10,7 @@
 //! bitwise unchanged.
 
 use crate::damping::DampingZone;
+use crate::density_low::{self, keeps_low_part};
 use crate::eos::Tait;
 use crate::particles::{FluidParticles, WallParticles};
 use rayon::prelude::*;
@@ -36,7 +37,7 @@ pub(crate) fn symplectic_predict<V: Vector>(f: &mut FluidParticles<V>, half: V::
     f.pos_saved[..n].copy_from_slice(&f.pos[..n]);
     f.vel_saved[..n].copy_from_slice(&f.vel[..n]);
     f.rho_saved[..n].copy_from_slice(&f.rho[..n]);
-    let (acc, drho) = (&f.acc, &f.drho);
+    let (acc, drho, lo) = (&f.acc, &f.drho, &f.rho_lo);
     f.pos[..n]
         .par_iter_mut()
         .zip(f.vel[..n].par_iter_mut())
@@ -47,8 +48,21 @@ pub(crate) fn symplectic_predict<V: Vector>(f: &mut FluidParticles<V>, half: V::
             // the step's displacement in `V`'s precision, added to the position in double
             *x += (*v * half).to_position();
             *v += acc[a] * half;
-            *rho += drho[a] * half;
+            *rho = predicted_density(*rho, lo, a, drho[a] * half);
         });
+}
+
+/// The predictor's density `rho^n + delta` (`delta = dt/2 D`), with the low part `lo[a]` of
+/// `rho^n` where the precision keeps one (`density_low.rs`): only read, by the evaluation at
+/// `n + 1/2`, so the `f32` nearest the sum (the corrector starts again from level `n`, whose low
+/// part `lo` still holds).
+#[inline(always)]
+fn predicted_density<R: Real>(rho: R, lo: &[R], a: usize, delta: R) -> R {
+    if keeps_low_part::<R>() {
+        rho + (lo[a] + delta)
+    } else {
+        rho + delta
+    }
 }
 
 /// Symplectic corrector over the active fluid particles: `v = v^n + dt a`,
@@ -56,46 +70,82 @@ pub(crate) fn symplectic_predict<V: Vector>(f: &mut FluidParticles<V>, half: V::
 pub(crate) fn symplectic_correct<V: Vector>(f: &mut FluidParticles<V>, dt: V::Real) {
     let n = f.n_active;
     let half = dt * V::Real::from_f64(0.5);
-    let two = V::Real::from_f64(2.0);
-    let (acc, drho, x0, v0, r0) = (&f.acc, &f.drho, &f.pos_saved, &f.vel_saved, &f.rho_saved);
+    let (acc, x0, v0) = (&f.acc, &f.pos_saved, &f.vel_saved);
     f.pos[..n]
         .par_iter_mut()
         .zip(f.vel[..n].par_iter_mut())
-        .zip(f.rho[..n].par_iter_mut())
         .enumerate()
         .with_min_len(MIN_CHUNK)
-        .for_each(|(a, ((x, v), rho))| {
+        .for_each(|(a, (x, v))| {
             let v_new = v0[a] + acc[a] * dt;
             *x = x0[a] + ((v0[a] + v_new) * half).to_position();
             *v = v_new;
-            let eps = -(drho[a] / *rho) * dt;
-            *rho = r0[a] * (two - eps) / (two + eps);
         });
+    let lo = if f.rho_lo.is_empty() {
+        &mut [][..]
+    } else {
+        &mut f.rho_lo[..n]
+    };
+    corrected_densities(&mut f.rho[..n], lo, &f.rho_saved[..n], &f.drho[..n], dt, |r| r);
+}
+
+/// The symplectic corrector's densities `rho = admissible(rho^n (2 - eps)/(2 + eps))`,
+/// `eps = -(D/rho) dt` with `rho` the half step's (in `rho`), `rho^n` in `r0`. Where the
+/// precision keeps low parts (`lo`, level `n`'s on entry, `n + 1`'s on return;
+/// `density_low.rs`), the new density is `rho^n - rho^n 2 eps / (2 + eps)` (the same value),
+/// its change added to `rho^n + lo` so that none of it is rounded away; a density the walls'
+/// `admissible` moves loses its low part.
+fn corrected_densities<R: Real>(
+    rho: &mut [R],
+    lo: &mut [R],
+    r0: &[R],
+    drho: &[R],
+    dt: R,
+    admissible: impl Fn(R) -> R + Sync + Send,
+) {
+    let two = R::from_f64(2.0);
+    if keeps_low_part::<R>() {
+        rho.par_iter_mut()
+            .zip(lo.par_iter_mut())
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(k, (rho, lo))| {
+                let eps = -(drho[k] / *rho) * dt;
+                let change = -(r0[k] * (eps * two) / (two + eps));
+                let (sum, low) = density_low::add(r0[k], *lo, change);
+                let kept = admissible(sum);
+                (*rho, *lo) = if kept == sum { (sum, low) } else { (kept, R::ZERO) };
+            });
+    } else {
+        rho.par_iter_mut()
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(k, rho)| {
+                let eps = -(drho[k] / *rho) * dt;
+                *rho = admissible(r0[k] * (two - eps) / (two + eps));
+            });
+    }
 }
 
 /// The walls' symplectic predictor (DBC continuity): saves the density, then
 /// `rho = admissible(rho + dt/2 D)`.
 pub(crate) fn wall_predict<V: Vector, B: WallModel<V>>(w: &mut WallParticles<V>, model: B, half: V::Real) {
     w.rho_saved.copy_from_slice(&w.rho);
+    let lo = &w.rho_lo;
     w.rho
         .par_iter_mut()
         .zip(w.drho.par_iter())
+        .enumerate()
         .with_min_len(MIN_CHUNK)
-        .for_each(|(rho, &dr)| *rho = model.admissible_density(*rho + dr * half));
+        .for_each(|(k, (rho, &dr))| {
+            *rho = model.admissible_density(predicted_density(*rho, lo, k, dr * half))
+        });
 }
 
 /// The walls' symplectic corrector: `rho = admissible(rho^n (2 - eps)/(2 + eps))`.
 pub(crate) fn wall_correct<V: Vector, B: WallModel<V>>(w: &mut WallParticles<V>, model: B, dt: V::Real) {
-    let two = V::Real::from_f64(2.0);
-    let (drho, r0) = (&w.drho, &w.rho_saved);
-    w.rho
-        .par_iter_mut()
-        .enumerate()
-        .with_min_len(MIN_CHUNK)
-        .for_each(|(k, rho)| {
-            let eps = -(drho[k] / *rho) * dt;
-            *rho = model.admissible_density(r0[k] * (two - eps) / (two + eps));
-        });
+    let admissible = |r| model.admissible_density(r);
+    corrected_densities(&mut w.rho, &mut w.rho_lo, &w.rho_saved, &w.drho, dt, admissible);
 }
 
 /// The Verlet update over the active fluid particles (`euler`: the decoupling Euler step).
@@ -103,27 +153,79 @@ pub(crate) fn verlet_update<V: Vector>(f: &mut FluidParticles<V>, dt: V::Real, e
     let n = f.n_active;
     let two = V::Real::from_f64(2.0);
     let half_dt2 = dt * dt * V::Real::from_f64(0.5);
-    let (acc, drho) = (&f.acc, &f.drho);
+    let acc = &f.acc;
     f.pos[..n]
         .par_iter_mut()
         .zip(f.vel[..n].par_iter_mut())
-        .zip(f.rho[..n].par_iter_mut())
         .zip(f.vel_saved[..n].par_iter_mut())
-        .zip(f.rho_saved[..n].par_iter_mut())
         .enumerate()
         .with_min_len(MIN_CHUNK)
-        .for_each(|(a, ((((x, v), rho), v_prev), rho_prev))| {
+        .for_each(|(a, ((x, v), v_prev))| {
             *x += (*v * dt + acc[a] * half_dt2).to_position();
-            let (v_new, rho_new) = if euler {
-                (*v + acc[a] * dt, *rho + drho[a] * dt)
+            let v_new = if euler {
+                *v + acc[a] * dt
             } else {
-                (*v_prev + acc[a] * (two * dt), *rho_prev + drho[a] * (two * dt))
+                *v_prev + acc[a] * (two * dt)
             };
             *v_prev = *v;
-            *rho_prev = *rho;
             *v = v_new;
-            *rho = rho_new;
         });
+    let lows = if f.rho_lo.is_empty() {
+        None
+    } else {
+        Some((&mut f.rho_lo[..n], &mut f.rho_saved_lo[..n]))
+    };
+    let densities = (&mut f.rho[..n], &mut f.rho_saved[..n]);
+    verlet_densities(densities, lows, &f.drho[..n], dt, euler, |r| r);
+}
+
+/// Verlet's densities: `rho^{n+1} = admissible(rho^{n-1} + 2 dt D)`, or `rho^n + dt D` for the
+/// Euler step, and `rho^{n-1}` becomes `rho^n`; `densities` is `(rho, rho_prev)`, `lows` their
+/// low parts where the precision keeps them (`density_low.rs`), to which each change is added so
+/// that none of it is rounded away; a density the walls' `admissible` moves loses its low part.
+fn verlet_densities<R: Real>(
+    densities: (&mut [R], &mut [R]),
+    lows: Option<(&mut [R], &mut [R])>,
+    drho: &[R],
+    dt: R,
+    euler: bool,
+    admissible: impl Fn(R) -> R + Sync + Send,
+) {
+    let two = R::from_f64(2.0);
+    let (rho, rho_prev) = densities;
+    match lows {
+        Some((lo, lo_prev)) => rho
+            .par_iter_mut()
+            .zip(rho_prev.par_iter_mut())
+            .zip(lo.par_iter_mut())
+            .zip(lo_prev.par_iter_mut())
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(k, (((rho, rho_prev), lo), lo_prev))| {
+                let (sum, low) = if euler {
+                    density_low::add(*rho, *lo, drho[k] * dt)
+                } else {
+                    density_low::add(*rho_prev, *lo_prev, drho[k] * (two * dt))
+                };
+                (*rho_prev, *lo_prev) = (*rho, *lo);
+                let kept = admissible(sum);
+                (*rho, *lo) = if kept == sum { (sum, low) } else { (kept, R::ZERO) };
+            }),
+        None => rho
+            .par_iter_mut()
+            .zip(rho_prev.par_iter_mut())
+            .enumerate()
+            .with_min_len(MIN_CHUNK)
+            .for_each(|(k, (rho, rho_prev))| {
+                let new = if euler {
+                    *rho + drho[k] * dt
+                } else {
+                    *rho_prev + drho[k] * (two * dt)
+                };
+                *rho_prev = *rho;
+                *rho = admissible(new);
+            }),
+    }
 }
 
 /// The walls' Verlet update (DBC continuity).
@@ -133,22 +235,20 @@ pub(crate) fn wall_verlet<V: Vector, B: WallModel<V>>(
     dt: V::Real,
     euler: bool,
 ) {
-    let two = V::Real::from_f64(2.0);
-    let drho = &w.drho;
-    w.rho
-        .par_iter_mut()
-        .zip(w.rho_saved.par_iter_mut())
-        .enumerate()
-        .with_min_len(MIN_CHUNK)
-        .for_each(|(k, (rho, rho_prev))| {
-            let new = if euler {
-                *rho + drho[k] * dt
-            } else {
-                *rho_prev + drho[k] * (two * dt)
-            };
-            *rho_prev = *rho;
-            *rho = model.admissible_density(new);
-        });
+    let lows = if w.rho_lo.is_empty() {
+        None
+    } else {
+        Some((&mut w.rho_lo[..], &mut w.rho_saved_lo[..]))
+    };
+    let admissible = |r| model.admissible_density(r);
+    verlet_densities(
+        (&mut w.rho, &mut w.rho_saved),
+        lows,
+        &w.drho,
+        dt,
+        euler,
+        admissible,
+    );
 }
 
 /// Multiplies each of the first `n` fluid velocities by the factors of the damping zones it is

@@ -27,8 +27,9 @@ use super::{DdtScheme, Precision};
 ///
 /// In single precision the vectors are `4 dim` bytes and the reals 4, except the positions
 /// (`x`, and a wall's built `x_0`), which stay `8 dim`; beside each fluid particle the sort
-/// then keeps a positions' buffer of its own (`8 dim`: in double the accelerations serve):
-/// 229 B in 3D, 173 B in 2D.
+/// then keeps a positions' buffer of its own (`8 dim`: in double the accelerations serve), and
+/// each particle the low parts of its density and saved density (`2 x 4`, `density_low.rs`):
+/// 237 B in 3D, 181 B in 2D.
 pub fn state_bytes(dim: usize, precision: Precision) -> f64 {
     let d = dim as f64;
     let (v, real) = match precision {
@@ -36,8 +37,10 @@ pub fn state_bytes(dim: usize, precision: Precision) -> f64 {
         Precision::Single => (4.0 * d, 4.0),
     };
     let x = 8.0 * d;
-    let sort_positions = if precision == Precision::Single { x } else { 0.0 };
-    let particle = 2.0 * x + 5.0 * v + 5.0 * real + 2.0 * 4.0;
+    let single = precision == Precision::Single;
+    let sort_positions = if single { x } else { 0.0 };
+    let density_low_parts = if single { 2.0 * real } else { 0.0 };
+    let particle = 2.0 * x + 5.0 * v + 5.0 * real + density_low_parts + 2.0 * 4.0;
     let beside = 3.0 * v + 2.0 * real + 9.0 + sort_positions;
     let grid = 8.0;
     let frame = 8.0;
@@ -125,8 +128,8 @@ mod tests {
     fn state_bytes_are_the_documented_sums() {
         assert_eq!(state_bytes(3, Precision::Double), 329.0);
         assert_eq!(state_bytes(2, Precision::Double), 249.0);
-        assert_eq!(state_bytes(3, Precision::Single), 229.0);
-        assert_eq!(state_bytes(2, Precision::Single), 173.0);
+        assert_eq!(state_bytes(3, Precision::Single), 237.0);
+        assert_eq!(state_bytes(2, Precision::Single), 181.0);
     }
 
     /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B); none in

@@ -25,8 +25,9 @@ mod tests;
 mod validate;
 
 const MAGIC: &[u8; 8] = b"SPHSTATE";
-/// 3: the wall arrays a scene does not use are saved empty (`WallParticles`).
-const VERSION: u32 = 3;
+/// 3: the wall arrays a scene does not use are saved empty (`WallParticles`); 4: the densities'
+/// low parts in single precision (`density_low.rs`; empty in double).
+const VERSION: u32 = 4;
 
 /// Why a checkpoint cannot be restored.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

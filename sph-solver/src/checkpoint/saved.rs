@@ -4,6 +4,7 @@
 
 use super::codec::{Reader, Writer};
 use super::CheckpointError;
+use crate::density_low::keeps_low_part;
 use crate::particles::WallParticles;
 use crate::solver_core::Core;
 use sph_kernels::{Real, Vector};
@@ -37,6 +38,9 @@ pub(super) struct SavedFluid<V: Vector> {
     pub pos_saved: Vec<V::Position>,
     pub vel_saved: Vec<V>,
     pub rho_saved: Vec<V::Real>,
+    /// The densities' low parts (single precision; empty in double).
+    pub rho_lo: Vec<V::Real>,
+    pub rho_saved_lo: Vec<V::Real>,
 }
 
 /// The wall arrays of a [`Saved`] state.
@@ -46,6 +50,9 @@ pub(super) struct SavedWalls<V: Vector> {
     pub vel: Vec<V>,
     pub rho: Vec<V::Real>,
     pub rho_saved: Vec<V::Real>,
+    /// The densities' low parts (single precision; empty in double).
+    pub rho_lo: Vec<V::Real>,
+    pub rho_saved_lo: Vec<V::Real>,
     pub id: Vec<u32>,
     pub normal: Vec<V>,
     pub wall_vel: Vec<V>,
@@ -69,6 +76,7 @@ impl<V: Vector> Saved<V> {
         walls: &WallParticles<V>,
     ) -> Result<Self, CheckpointError> {
         let n_wall = walls.len();
+        let low = |n| if keeps_low_part::<V::Real>() { n } else { 0 };
         Ok(Self {
             time: r.f64()?,
             step: r.u64()?,
@@ -87,12 +95,16 @@ impl<V: Vector> Saved<V> {
                 pos_saved: r.vectors(n_fluid, FLUID)?,
                 vel_saved: r.vectors(n_fluid, FLUID)?,
                 rho_saved: r.reals(n_fluid, FLUID)?,
+                rho_lo: r.reals(low(n_fluid), FLUID)?,
+                rho_saved_lo: r.reals(low(n_fluid), FLUID)?,
             },
             walls: SavedWalls {
                 pos: r.vectors(n_wall, WALLS)?,
                 vel: r.vectors(n_wall, WALLS)?,
                 rho: r.reals(n_wall, WALLS)?,
                 rho_saved: r.reals(n_wall, WALLS)?,
+                rho_lo: r.reals(low(n_wall), WALLS)?,
+                rho_saved_lo: r.reals(low(n_wall), WALLS)?,
                 id: r.u32s(n_wall, WALLS)?,
                 normal: r.vectors(walls.normal.len(), WALLS)?,
                 wall_vel: r.vectors(walls.wall_vel.len(), WALLS)?,
@@ -124,11 +136,15 @@ impl<V: Vector> Saved<V> {
         w.vectors(&f.pos_saved);
         w.vectors(&f.vel_saved);
         w.reals(&f.rho_saved);
+        w.reals(&f.rho_lo);
+        w.reals(&f.rho_saved_lo);
         let k = &self.walls;
         w.vectors(&k.pos);
         w.vectors(&k.vel);
         w.reals(&k.rho);
         w.reals(&k.rho_saved);
+        w.reals(&k.rho_lo);
+        w.reals(&k.rho_saved_lo);
         w.u32s(&k.id);
         w.vectors(&k.normal);
         w.vectors(&k.wall_vel);
@@ -159,12 +175,16 @@ impl<V: Vector> Saved<V> {
                 pos_saved: f.pos_saved.clone(),
                 vel_saved: f.vel_saved.clone(),
                 rho_saved: f.rho_saved.clone(),
+                rho_lo: f.rho_lo.clone(),
+                rho_saved_lo: f.rho_saved_lo.clone(),
             },
             walls: SavedWalls {
                 pos: k.pos.clone(),
                 vel: k.vel.clone(),
                 rho: k.rho.clone(),
                 rho_saved: k.rho_saved.clone(),
+                rho_lo: k.rho_lo.clone(),
+                rho_saved_lo: k.rho_saved_lo.clone(),
                 id: k.id.clone(),
                 normal: k.normal.clone(),
                 wall_vel: k.wall_vel.clone(),
@@ -198,11 +218,15 @@ impl<V: Vector> Saved<V> {
         f.pos_saved.copy_from_slice(&src.pos_saved);
         f.vel_saved.copy_from_slice(&src.vel_saved);
         f.rho_saved.copy_from_slice(&src.rho_saved);
+        f.rho_lo.copy_from_slice(&src.rho_lo);
+        f.rho_saved_lo.copy_from_slice(&src.rho_saved_lo);
         let (k, src) = (&mut s.walls, &self.walls);
         k.pos.copy_from_slice(&src.pos);
         k.vel.copy_from_slice(&src.vel);
         k.rho.copy_from_slice(&src.rho);
         k.rho_saved.copy_from_slice(&src.rho_saved);
+        k.rho_lo.copy_from_slice(&src.rho_lo);
+        k.rho_saved_lo.copy_from_slice(&src.rho_saved_lo);
         k.id.copy_from_slice(&src.id);
         k.normal.copy_from_slice(&src.normal);
         k.wall_vel.copy_from_slice(&src.wall_vel);

@@ -66,6 +66,8 @@ impl<V: Vector> Core<V> {
         finite_vectors("fluid.vel_saved", &f.vel_saved)?;
         densities("fluid.rho", &f.rho)?;
         densities("fluid.rho_saved", &f.rho_saved)?;
+        low_parts("fluid.rho_lo", &f.rho_lo, &f.rho)?;
+        low_parts("fluid.rho_saved_lo", &f.rho_saved_lo, &f.rho_saved)?;
         in_domain(
             &f.pos[..s.n_active as usize],
             self.params.domain_min,
@@ -113,7 +115,9 @@ impl<V: Vector> Core<V> {
         // finite only: a wall density is clamped to rho0 or recomputed by the wall model, and mDBC's
         // unclamped variant is not bounded below by anything the checkpoint could be held to
         finite_reals("walls.rho", &k.rho)?;
-        finite_reals("walls.rho_saved", &k.rho_saved)
+        finite_reals("walls.rho_saved", &k.rho_saved)?;
+        low_parts("walls.rho_lo", &k.rho_lo, &k.rho)?;
+        low_parts("walls.rho_saved_lo", &k.rho_saved_lo, &k.rho_saved)
     }
 }
 
@@ -296,6 +300,22 @@ fn densities<R: Real>(field: &'static str, v: &[R]) -> Check {
             Some(i),
             real(v[i].to_f64()),
             "a density is finite and > 0",
+        )),
+        None => Ok(()),
+    }
+}
+
+/// The low parts of the densities `rho` (single precision, `density_low.rs`): each finite and
+/// at most an `f32` ulp of its density (the update keeps it within half an ulp).
+fn low_parts<R: Real>(field: &'static str, lo: &[R], rho: &[R]) -> Check {
+    let ulp = R::from_f64(f32::EPSILON as f64);
+    let bad = |(&l, &r): (&R, &R)| !(l.is_finite() && l.abs() <= r.abs() * ulp);
+    match lo.iter().zip(rho).position(bad) {
+        Some(i) => Err(invalid(
+            field,
+            Some(i),
+            real(lo[i].to_f64()),
+            "a density's low part is finite and within an f32 ulp of its density",
         )),
         None => Ok(()),
     }

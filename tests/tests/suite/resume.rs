@@ -105,6 +105,24 @@ fn single_precision_dam_break_resumes_bitwise() {
 }
 
 #[test]
+fn single_precision_verlet_dam_break_resumes_bitwise() {
+    // in single precision the densities keep low parts, at levels n and n-1 for Verlet
+    // (docs/theory.md, "Precision"); both go through the checkpoint
+    let s = bundled(
+        "dambreak2d_coarse.ron",
+        &[
+            ("dp: 0.02", "dp: 0.04"),
+            (
+                "integrator: Symplectic,",
+                "integrator: Verlet, precision: Single,",
+            ),
+        ],
+    );
+    assert_eq!(s.case().integrator, sph_solver::Integrator::Verlet);
+    run_both_ways(&s, 301);
+}
+
+#[test]
 fn a_checkpoint_of_the_other_precision_is_refused() {
     let case = |p: &str| {
         let with = format!("integrator: Symplectic, precision: {p},");
