@@ -96,8 +96,8 @@ fn layout(solver: &[u8]) -> Layout {
     assert_eq!(&solver[..8], b"SPHSTATE");
     assert_eq!(
         u32::from_le_bytes(solver[8..12].try_into().unwrap()),
-        3,
-        "format version 3"
+        4,
+        "format version 4"
     );
     // the combination's description, then the four constants
     let time = 12 + 8 + u64_at(12) + 8 + 4 * 8;
@@ -115,10 +115,15 @@ fn layout(solver: &[u8]) -> Layout {
         ("fluid.pos_saved", v),
         ("fluid.vel_saved", v),
         ("fluid.rho_saved", r),
+        // the densities' low parts: kept in single precision only, empty here (double)
+        ("fluid.rho_lo", r),
+        ("fluid.rho_saved_lo", r),
         ("walls.pos", v),
         ("walls.vel", v),
         ("walls.rho", r),
         ("walls.rho_saved", r),
+        ("walls.rho_lo", r),
+        ("walls.rho_saved_lo", r),
         ("walls.id", u),
         ("walls.normal", v),
         ("walls.wall_vel", v),

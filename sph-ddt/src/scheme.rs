@@ -25,9 +25,9 @@ pub trait DensityDiffusion<V: Vector>: Copy + Send + Sync + Debug + 'static {
     /// True when the scheme needs the per-particle pre-pass.
     const NEEDS_PREPASS: bool = false;
     /// True when the scheme diffuses a shifted density, [`DensityDiffusion::diffused_density`]
-    /// (Fourtakas): the solver then computes it once per particle and evaluation and passes it
-    /// in [`DdtPair::rho_a`] and [`DdtPair::rho_b`]; for every other scheme those are the
-    /// densities themselves and the extra array is compiled out.
+    /// (Fourtakas): the solver then computes it from each particle's height where a pair takes
+    /// it and passes it in [`DdtPair::rho_a`] and [`DdtPair::rho_b`]; for every other scheme
+    /// those are the densities themselves.
     const SHIFTS_DENSITY: bool = false;
     /// Per-particle result of the pre-pass (`()` for schemes without one).
     type Gradient: Copy + Send + Sync + Default + Debug;

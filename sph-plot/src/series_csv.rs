@@ -174,23 +174,39 @@ pub fn plot_series_csv(csv: &Path, png: &Path, opts: &SeriesPlotOptions) -> Resu
 mod tests {
     use super::*;
 
-    fn temp(name: &str, text: &str) -> std::path::PathBuf {
-        let dir = std::env::temp_dir().join(format!("sph-series-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join(name);
-        std::fs::write(&p, text).unwrap();
-        p
+    /// A folder of one test's files, removed when the test ends (passed or failed).
+    struct Scratch(std::path::PathBuf);
+
+    impl Scratch {
+        fn new(test: &str) -> Self {
+            let dir = std::env::temp_dir().join(format!("sph-series-{}-{test}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            Scratch(dir)
+        }
+
+        fn file(&self, name: &str, text: &str) -> std::path::PathBuf {
+            let p = self.0.join(name);
+            std::fs::write(&p, text).unwrap();
+            p
+        }
+    }
+
+    impl Drop for Scratch {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
     }
 
     #[test]
     fn empty_fields_are_missing_values_and_bad_ones_name_their_line() {
-        let p = temp("a.csv", "time,p,g\n0,1.5,\n0.1,2.5,0.3\n");
+        let dir = Scratch::new("fields");
+        let p = dir.file("a.csv", "time,p,g\n0,1.5,\n0.1,2.5,0.3\n");
         let t = SeriesTable::read(&p).unwrap();
         assert_eq!(t.header, ["time", "p", "g"]);
         assert_eq!(t.column("p").unwrap(), [1.5, 2.5]);
         let g = t.column("g").unwrap();
         assert!(g[0].is_nan() && g[1] == 0.3);
-        let bad = temp("b.csv", "time,p\n0,1\n0.1,x\n");
+        let bad = dir.file("b.csv", "time,p\n0,1\n0.1,x\n");
         let e = SeriesTable::read(&bad).unwrap_err().to_string();
         assert!(
             e.contains("line 3") && e.contains("`p`") && e.contains("`x`"),
@@ -214,7 +230,8 @@ mod tests {
                 )
             }))
             .collect();
-        let p = temp("c.csv", &text);
+        let dir = Scratch::new("plots");
+        let p = dir.file("c.csv", &text);
         let png = p.with_extension("png");
         let opts = SeriesPlotOptions {
             columns: vec!["a".into(), "b".into()],

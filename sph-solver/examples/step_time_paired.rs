@@ -16,6 +16,8 @@
 //! stage of the flow. One rayon thread (a fifth argument gives another number). Printed: every
 //! round's ratio, then their median, quartiles and mean, the total time of each scheme, and the
 //! pairs within the support `2h` of each solver's last state (the work of a step grows with them).
+//! A seventh argument, a second case file, gives the compared scheme that case instead (the same
+//! case with other walls, for instance, to time mDBC against DBC).
 //! docs/performance.md gives the runs.
 
 use sph_solver::case::{DdtScheme, DdtSettings};
@@ -78,7 +80,8 @@ fn pairs_within(snap: &sph_solver::Snapshot, support: f64) -> (usize, usize) {
 fn run(args: &[String]) -> Result<(), String> {
     if args.len() < 6 {
         return Err(
-            "usage: step_time_paired CASE BASE_SCHEME SCHEME ROUNDS STEPS_PER_BLOCK [THREADS]".into(),
+            "usage: step_time_paired CASE BASE_SCHEME SCHEME ROUNDS STEPS_PER_BLOCK [THREADS [OTHER_CASE]]"
+                .into(),
         );
     }
     let base = scheme_named(&args[2]).ok_or(format!("unknown scheme {:?}", args[2]))?;
@@ -92,14 +95,15 @@ fn run(args: &[String]) -> Result<(), String> {
     let rounds = number(4, "ROUNDS")?;
     let block = number(5, "STEPS_PER_BLOCK")?;
     let threads = if args.len() > 6 { number(6, "THREADS")? } else { 1 };
-    let setup = load_case(std::path::Path::new(&args[1])).map_err(|e| e.to_string())?;
-    let with_scheme = |ddt: DdtSettings| -> Result<_, String> {
+    let other_case = args.get(7).unwrap_or(&args[1]);
+    let with_scheme = |path: &String, ddt: DdtSettings| -> Result<_, String> {
+        let setup = load_case(std::path::Path::new(path)).map_err(|e| e.to_string())?;
         let mut case = setup.case().clone();
         case.ddt = ddt;
         let text = ron::to_string(&case).map_err(|e| e.to_string())?;
-        parse_case(&text, &args[1], &case.name).map_err(|e| e.to_string())
+        parse_case(&text, path, &case.name).map_err(|e| e.to_string())
     };
-    let (setup_base, setup_other) = (with_scheme(base)?, with_scheme(other)?);
+    let (setup_base, setup_other) = (with_scheme(&args[1], base)?, with_scheme(other_case, other)?);
     let (base, other) = (&args[2], &args[3]);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -155,7 +159,7 @@ fn run(args: &[String]) -> Result<(), String> {
             sims[0].time(),
             sims[1].time(),
         );
-        for (name, sim) in [(base, &sims[0]), (other, &sims[1])] {
+        for (name, sim, setup) in [(base, &sims[0], &setup_base), (other, &sims[1], &setup_other)] {
             let (ff, fw) = pairs_within(&sim.snapshot(), 2.0 * setup.h());
             println!("{name} at the end: {ff} fluid-fluid and {fw} fluid-wall pairs within 2h");
         }

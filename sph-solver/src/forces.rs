@@ -75,11 +75,6 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
         if B::PRESENT && core.wall_traits.present {
             self.prepare_walls(core);
         }
-        // the densities the diffusion term takes, once per particle (Fourtakas's first-order
-        // hydrostatic shift); the other schemes take the densities themselves
-        if D::SHIFTS_DENSITY {
-            diffused_densities(&mut self.ddt_rho, &core.fluid, self.ddt);
-        }
         // diffusion pre-pass (renormalised gradients), only for the schemes that need one
         if D::NEEDS_PREPASS {
             let pt = self.pair_terms(core);
@@ -90,10 +85,10 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
                 ddt: pt.ddt,
                 visc: Inviscid,
             };
-            let ddt_rho: &[V::Real] = if D::SHIFTS_DENSITY { &self.ddt_rho } else { &[] };
             let inputs = DdtInputs::<V, D> {
                 grad: &[],
-                rho: ddt_rho,
+                pos: &core.fluid.pos,
+                ddt: self.ddt,
             };
             let (gradient, list) = (&mut self.ddt_gradient, &mut self.neighbours);
             // the pre-pass is generic over the kernel: one loop per kernel, matched here
@@ -150,23 +145,20 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
         let wall_diffusion = near_wall == NearWall::AllPairs;
         let ddt_scale = ddt.coefficient() * m;
         let neighbours = &self.neighbours;
+        let f = &mut core.fluid;
+        // slices of the active fluid, all of length n: the pair loop indexes them with the
+        // neighbour's index, which the query takes from `pos`, and they are one pointer each in
+        // the closure (a `&Vec` is a pointer to the pointer)
+        let (pos, vel, rho, press) = (&f.pos[..n], &f.vel[..n], &f.rho[..n], &f.press[..n]);
         let inputs = DdtInputs::<V, D> {
             grad: if D::NEEDS_PREPASS {
                 &self.ddt_gradient[..n]
             } else {
                 &[]
             },
-            rho: if D::SHIFTS_DENSITY {
-                &self.ddt_rho[..n]
-            } else {
-                &[]
-            },
+            pos,
+            ddt: self.ddt,
         };
-        let f = &mut core.fluid;
-        // slices of the active fluid, all of length n: the pair loop indexes them with the
-        // neighbour's index, which the query takes from `pos`, and they are one pointer each in
-        // the closure (a `&Vec` is a pointer to the pointer)
-        let (pos, vel, rho, press) = (&f.pos[..n], &f.vel[..n], &f.rho[..n], &f.press[..n]);
         let zero = V::Real::ZERO;
         let init = || (zero, zero, usize::MAX);
         let isa = self.isa;
@@ -315,12 +307,13 @@ impl<V: Vector, D: DensityDiffusion<V>> NeighbourSource<V, D::Gradient> for Wall
     }
 }
 
-/// What the diffusion term reads per fluid particle beyond the state: the pre-pass's gradients
-/// (schemes with a pre-pass; empty otherwise) and the shifted densities (Fourtakas; empty
-/// otherwise).
+/// What the diffusion term reads per fluid particle beyond its density: the pre-pass's
+/// gradients (schemes with a pre-pass; empty otherwise), and the positions and the scheme, for
+/// the density shifted by its height (Fourtakas's `rho + a1 z`).
 struct DdtInputs<'a, V: Vector, D: DensityDiffusion<V>> {
     grad: &'a [D::Gradient],
-    rho: &'a [V::Real],
+    pos: &'a [V::Position],
+    ddt: D,
 }
 
 impl<V: Vector, D: DensityDiffusion<V>> DdtInputs<'_, V, D> {
@@ -334,31 +327,22 @@ impl<V: Vector, D: DensityDiffusion<V>> DdtInputs<'_, V, D> {
         }
     }
 
-    /// Particle `a`'s density as the term takes it, `rho_a` itself unless the scheme shifts it.
+    /// Particle `a`'s density as the term takes it (`DensityDiffusion::diffused_density`),
+    /// `rho_a` itself unless the scheme shifts it. The shift is computed here, as the block of
+    /// pairs gathers its neighbours, from the height in the position the block has just read for
+    /// the pair's offset: an array of shifted densities, filled once per evaluation, cost the
+    /// force loop a second gather by the neighbours' indices, Fourtakas 12 % over no diffusion
+    /// instead of 5 % (docs/performance.md, "Density diffusion schemes"). The same operations on
+    /// the same values, so the same bits.
     #[inline(always)]
     fn rho(&self, a: usize, rho_a: V::Real) -> V::Real {
         if D::SHIFTS_DENSITY {
-            self.rho[a]
+            self.ddt
+                .diffused_density(rho_a, V::Real::from_f64(self.pos[a].vertical()))
         } else {
             rho_a
         }
     }
-}
-
-/// `rho_a` as the diffusion term takes it, for every active fluid particle
-/// (`DensityDiffusion::diffused_density`: Fourtakas's first-order hydrostatic shift).
-fn diffused_densities<V: Vector, D: DensityDiffusion<V>>(
-    out: &mut Vec<V::Real>,
-    fluid: &FluidParticles<V>,
-    ddt: D,
-) {
-    let n = fluid.n_active;
-    out.resize(fluid.len(), V::Real::ZERO);
-    out[..n]
-        .par_iter_mut()
-        .zip(fluid.rho[..n].par_iter().zip(fluid.pos[..n].par_iter()))
-        .with_min_len(MIN_CHUNK)
-        .for_each(|(d, (&rho, x))| *d = ddt.diffused_density(rho, V::Real::from_f64(x.vertical())));
 }
 
 /// The diffusion pre-pass (renormalised density gradients, docs/theory.md section 6) over the

@@ -6,7 +6,7 @@ use crate::pair_block::Isa;
 use crate::viscosity::Viscosity;
 use sph_boundary::WallModel;
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{AnyKernel, Real, Vector};
+use sph_kernels::{AnyKernel, Vector};
 
 /// The terms of a [`Solver`](crate::Solver), and what only they use: the diffusion pre-pass's
 /// gradients and neighbour list, and the diffused densities. The solver is generic over the
@@ -20,9 +20,6 @@ pub(crate) struct Terms<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: 
     pub viscosity: Vi,
     /// The diffusion pre-pass's gradient of each fluid particle (schemes with a pre-pass).
     pub ddt_gradient: Vec<D::Gradient>,
-    /// The fluid densities as the diffusion term takes them
-    /// (`DensityDiffusion::diffused_density`), for the schemes that shift them only.
-    pub ddt_rho: Vec<V::Real>,
     /// The fluid neighbours the pre-pass records for the force loop (schemes with a pre-pass).
     pub neighbours: NeighbourList,
     /// The instruction set of the force loop's pair arithmetic ([`Isa::current`]).
@@ -39,11 +36,6 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
             viscosity,
             ddt_gradient: if D::NEEDS_PREPASS {
                 vec![Default::default(); n]
-            } else {
-                Vec::new()
-            },
-            ddt_rho: if D::SHIFTS_DENSITY {
-                vec![V::Real::ZERO; n]
             } else {
                 Vec::new()
             },

@@ -10,14 +10,14 @@ use super::{DdtScheme, Precision};
 ///   pressure, density rate, saved density, weight (`5 x 8`), id and group (`2 x 4`): 216 B in
 ///   3D, 160 B in 2D (a fluid particle's `5 V + 4 x 8 + 4 + 1` is less);
 /// - what the solver keeps beside each fluid particle: the diffusion gradient, the shift's
-///   `delta r` and `delta v` (`3 V`), the shifted density and the shift's density (`2 x 8`),
-///   the sort's scratch index, order and flag (`4 + 4 + 1`): 97 B in 3D, 73 B in 2D (all
+///   `delta r` and `delta v` (`3 V`), the shift's density (8), the sort's scratch index, order
+///   and flag (`4 + 4 + 1`): 89 B in 3D, 65 B in 2D (all
 ///   counted, whether the scheme uses them or not; the sort's second vector and real buffers are
 ///   the accelerations and density rates, which hold nothing then);
 /// - the cell grid's cell and order per particle (`2 x 4`);
 /// - the output frame's kernel-sum density (8).
 ///
-/// These sum to 329 B in 3D and 249 B in 2D. The case's built particles are not counted: the run
+/// These sum to 321 B in 3D and 241 B in 2D. The case's built particles are not counted: the run
 /// takes them out of the case as it builds the solver, and writes its output frames from the
 /// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 190 B a
 /// particle at 2.9 million particles with DBC, 212 B with mDBC, 206 B at 275 000 with DBC, where
@@ -29,7 +29,7 @@ use super::{DdtScheme, Precision};
 /// (`x`, and a wall's built `x_0`), which stay `8 dim`; beside each fluid particle the sort
 /// then keeps a positions' buffer of its own (`8 dim`: in double the accelerations serve), and
 /// each particle the low parts of its density and saved density (`2 x 4`, `density_low.rs`):
-/// 237 B in 3D, 181 B in 2D.
+/// 233 B in 3D, 177 B in 2D.
 pub fn state_bytes(dim: usize, precision: Precision) -> f64 {
     let d = dim as f64;
     let (v, real) = match precision {
@@ -41,7 +41,7 @@ pub fn state_bytes(dim: usize, precision: Precision) -> f64 {
     let sort_positions = if single { x } else { 0.0 };
     let density_low_parts = if single { 2.0 * real } else { 0.0 };
     let particle = 2.0 * x + 5.0 * v + 5.0 * real + density_low_parts + 2.0 * 4.0;
-    let beside = 3.0 * v + 2.0 * real + 9.0 + sort_positions;
+    let beside = 3.0 * v + real + 9.0 + sort_positions;
     let grid = 8.0;
     let frame = 8.0;
     particle + beside + grid + frame
@@ -126,10 +126,10 @@ mod tests {
     /// single precision 136 + 77 + 8 + 8 and 100 + 57 + 8 + 8.
     #[test]
     fn state_bytes_are_the_documented_sums() {
-        assert_eq!(state_bytes(3, Precision::Double), 329.0);
-        assert_eq!(state_bytes(2, Precision::Double), 249.0);
-        assert_eq!(state_bytes(3, Precision::Single), 237.0);
-        assert_eq!(state_bytes(2, Precision::Single), 181.0);
+        assert_eq!(state_bytes(3, Precision::Double), 321.0);
+        assert_eq!(state_bytes(2, Precision::Double), 241.0);
+        assert_eq!(state_bytes(3, Precision::Single), 233.0);
+        assert_eq!(state_bytes(2, Precision::Single), 177.0);
     }
 
     /// docs/performance.md's figures: 42 entries of 4 B in 2D at h = sqrt(2) dp (168 B); none in
@@ -147,14 +147,14 @@ mod tests {
         );
     }
 
-    /// Twenty million 2D Antuono particles need about 8.3 GB (249 B + 168 B each): refused with
+    /// Twenty million 2D Antuono particles need about 8.2 GB (241 B + 168 B each): refused with
     /// 8 GB available, accepted with 9 GB, unchecked when the memory is unknown.
     #[test]
     fn shortfall_compares_with_the_available_memory() {
         let bytes = estimated_bytes(2e7, 2, Precision::Double, DdtScheme::Antuono, 2.0 * 2f64.sqrt());
-        assert_eq!(bytes, 2e7 * (249.0 + 168.0));
-        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.3 GB do not fit in 8");
-        assert!(why.contains("8.340 GB") && why.contains("8.000 GB"), "{why}");
+        assert_eq!(bytes, 2e7 * (241.0 + 168.0));
+        let why = memory_shortfall(bytes, Some(8_000_000_000)).expect("8.2 GB do not fit in 8");
+        assert!(why.contains("8.180 GB") && why.contains("8.000 GB"), "{why}");
         assert_eq!(memory_shortfall(bytes, Some(9_000_000_000)), None);
         assert_eq!(memory_shortfall(bytes, None), None);
     }

@@ -340,3 +340,26 @@ fn in_domain<P: Vector>(pos: &[P], lo: P, hi: P) -> Check {
 fn same_bits<W: Vector>(a: W, b: W) -> bool {
     (0..W::DIM).all(|d| a.get(d).to_f64().to_bits() == b.get(d).to_f64().to_bits())
 }
+
+#[cfg(test)]
+mod low_part_tests {
+    use super::*;
+
+    /// A low part the update can write (within half an ulp of its density) passes; a NaN, an
+    /// infinite one and one of a whole kg/m^3 are refused with the field and index.
+    #[test]
+    fn low_parts_are_finite_and_within_an_ulp() {
+        let rho = [1000.0f32, 999.5, 1001.25];
+        assert!(low_parts("fluid.rho_lo", &[3.0e-5f32, -3.0e-5, 0.0], &rho).is_ok());
+        for (bad, at) in [(f32::NAN, 0), (f32::INFINITY, 1), (1.0, 2)] {
+            let mut lo = [0.0f32; 3];
+            lo[at] = bad;
+            match low_parts("fluid.rho_lo", &lo, &rho) {
+                Err(CheckpointError::Invalid { field, index, .. }) => {
+                    assert_eq!((field, index), ("fluid.rho_lo", Some(at)));
+                }
+                other => panic!("{bad} at {at}: expected a refusal, got {other:?}"),
+            }
+        }
+    }
+}
