@@ -330,7 +330,7 @@ pub(crate) fn place_walls<V: Vector>(
 
 #[cfg(test)]
 mod tests {
-    use super::{place_walls, symplectic_correct, symplectic_predict};
+    use super::{corrected_densities, place_walls, symplectic_correct, symplectic_predict};
     use crate::particles::FluidParticles;
     use glam::{DVec2, Vec2};
 
@@ -402,5 +402,34 @@ mod tests {
             // and the velocity it came from is the rigid body's, theta' (e_y x r)
             assert!((w.wall_vel[k] - DVec3::Y.cross(r) * rate).length() < 1e-12);
         }
+    }
+
+    /// The symplectic corrector's densities, a thousand steps of `D = 1e-3 kg/m^3/s` at
+    /// `dt = 1e-3 s` from `rho = 1000`: each change, `rho^n 2 |eps| / (2 + eps)` with
+    /// `eps = -(D/rho) dt = -1e-9`, is `1e-6 kg/m^3`, below half an `f32` ulp of 1000
+    /// (`3.05e-5`). With the low part the density grows (a positive rate compresses) by the
+    /// `1e-3 kg/m^3` of `rho (1 + |eps|)^1000`; the formula in plain `f32` keeps none of it. In
+    /// `f64` the densities are the formula's, bit for bit.
+    #[test]
+    fn corrector_densities_keep_changes_below_half_an_ulp() {
+        let steps = 1000;
+        let (mut rho, mut lo) = ([1000.0f32], [0.0f32]);
+        let mut plain = 1000.0f32;
+        for _ in 0..steps {
+            let r0 = rho;
+            corrected_densities(&mut rho, &mut lo, &r0, &[1e-3], 1e-3, |r| r);
+            let eps = -(1e-3f32 / plain) * 1e-3;
+            plain = plain * (2.0 - eps) / (2.0 + eps);
+        }
+        assert_eq!(plain, 1000.0, "plain f32 rounds every change away");
+        let sum = rho[0] as f64 + lo[0] as f64;
+        let exact = 1000.0 * (1.0f64 + 1e-9).powi(steps);
+        assert!((sum - exact).abs() < 1e-7, "rho + lo = {sum}, exact {exact}");
+        assert!(sum > 1000.0009);
+
+        let (mut rho, r0) = ([1000.0f64], [1000.0f64]);
+        corrected_densities(&mut rho, &mut [], &r0, &[1e-3], 1e-3, |r| r);
+        let eps = -(1e-3f64 / 1000.0) * 1e-3;
+        assert_eq!(rho[0].to_bits(), (1000.0 * (2.0 - eps) / (2.0 + eps)).to_bits());
     }
 }
