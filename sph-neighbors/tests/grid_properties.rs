@@ -365,7 +365,8 @@ proptest! {
             q[a] = -dist;
             queries.push(q);
         }
-        // the cloud fits in the unit ball, so every such point is more than 2 radii away
+        // the cloud fits in the cube [-1, 1]^3, within sqrt(3) of the origin, so every such
+        // point is more than 3 - sqrt(3) > 1 > cs from it
         let pos2: Vec<DVec2> = to_v(&p);
         let pos3: Vec<DVec3> = to_v(&p);
         let mut g2 = CellGrid::<DVec2>::new(cs);
@@ -377,8 +378,9 @@ proptest! {
         permute(&o3, &mut s3, &mut scratch3);
         for q in &queries {
             let (x2, x3) = (DVec2::from_f64_slice(q), DVec3::from_f64_slice(q));
-            // 2D drops the third component: skip points that are near in the plane
-            if x2.length() > 2.0 || !x2.is_finite() {
+            // 2D drops the third component, and the cloud's square reaches sqrt(2) from the
+            // origin: test only points more than one (> cs) beyond it in the plane
+            if x2.length() > 2f64.sqrt() + 1.0 || !x2.is_finite() {
                 prop_assert!(grid_query(&g2, &s2, &o2, x2)?.is_empty(), "2D query {:?}", x2);
             }
             prop_assert!(grid_query(&g3, &s3, &o3, x3)?.is_empty(), "3D query {:?}", x3);
