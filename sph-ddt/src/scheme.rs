@@ -2,7 +2,7 @@
 
 use crate::pair::{DdtPair, NearWall};
 use core::fmt::Debug;
-use sph_kernels::Vector;
+use sph_kernels::{Components, Vector};
 
 /// A density diffusion term `D_a = sum_b delta h c psi_ab . grad_a W_ab V_b`
 /// (docs/theory.md section 6).
@@ -29,8 +29,9 @@ pub trait DensityDiffusion<V: Vector>: Copy + Send + Sync + Debug + 'static {
     /// it and passes it in [`DdtPair::rho_a`] and [`DdtPair::rho_b`]; for every other scheme
     /// those are the densities themselves.
     const SHIFTS_DENSITY: bool = false;
-    /// Per-particle result of the pre-pass (`()` for schemes without one).
-    type Gradient: Copy + Send + Sync + Default + Debug;
+    /// Per-particle result of the pre-pass (`()` for schemes without one), held by the solver
+    /// one array per component ([`Components`]).
+    type Gradient: Copy + Send + Sync + Default + Debug + Components<V::Real>;
     /// Accumulator of the pre-pass over the neighbours of one particle.
     type Accumulator: Copy + Default;
 

@@ -52,12 +52,14 @@
 #![warn(missing_docs)]
 
 mod any_kernel;
+mod components;
 mod kernel;
 mod kernels;
 mod real;
 mod vector;
 
 pub use any_kernel::{AnyKernel, BuiltinKernel};
+pub use components::Components;
 pub use glam;
 pub use kernel::{Kernel, KernelFn};
 pub use kernels::{CubicSpline, WendlandC2, WendlandC4};

@@ -16,7 +16,7 @@
 
 use crate::neighbour_list::{initial_stride, keeps_list, NeighbourList};
 use crate::pair::{Centre, Neighbour, PairSums, PairTerms};
-use crate::pair_block::{offer_neighbours, NeighbourSource, PairBlock};
+use crate::pair_block::{offer_neighbours, Isa, NeighbourSource, PairBlock, PrepassCentre};
 use crate::particles::{FluidParticles, WallParticles};
 use crate::solver_core::{Core, EvalStats};
 use crate::terms::Terms;
@@ -93,7 +93,7 @@ impl<V: Vector, D: DensityDiffusion<V>, B: WallModel<V>, Vi: Viscosity<V>> Terms
             let (gradient, list) = (&mut self.ddt_gradient, &mut self.neighbours);
             // the pre-pass is generic over the kernel: one loop per kernel, matched here
             with_kernel!(&prepass_terms.kernel, k => {
-                ddt_prepass(gradient, list, core, &prepass_terms.with_kernel(*k), &inputs)
+                ddt_prepass(gradient, list, core, &prepass_terms.with_kernel(*k), &inputs, self.isa)
             });
         }
         // DBC: wall continuity over fluid neighbours
@@ -356,16 +356,20 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
     core: &Core<V>,
     pt: &PairTerms<V, KernelFn<K, V>, D, Inviscid>,
     inputs: &DdtInputs<'_, V, D>,
+    isa: Isa,
 ) {
     let fluid = &core.fluid;
     let n = fluid.n_active;
     gradient.resize(fluid.len(), Default::default());
+    let new_block = PairBlock::<V, D::Gradient>::new;
     if !keeps_list(V::DIM) {
         gradient[..n]
             .par_iter_mut()
             .enumerate()
             .with_min_len(MIN_CHUNK)
-            .for_each(|(a, g)| *g = prepass_gradient(a, core, pt, inputs, |_, _| {}).0);
+            .for_each_init(new_block, |block, (a, g)| {
+                *g = prepass_gradient(block, a, core, pt, inputs, isa, |_, _| {}).0;
+            });
         return;
     }
     let support_over_dp = (pt.kernel.support() / core.params.dp).to_f64();
@@ -376,8 +380,9 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
             .zip(list.slots(n))
             .enumerate()
             .with_min_len(MIN_CHUNK)
-            .map(|(a, (g, mut slot))| {
-                let (grad, seen) = prepass_gradient(a, core, pt, inputs, |k, b| slot.record(k, b));
+            .map_init(new_block, |block, (a, (g, mut slot))| {
+                let (grad, seen) =
+                    prepass_gradient(block, a, core, pt, inputs, isa, |k, b| slot.record(k, b));
                 *g = grad;
                 slot.finish(seen)
             })
@@ -391,39 +396,36 @@ fn ddt_prepass<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
 }
 
 /// Particle `a`'s pre-pass gradient and its number of fluid neighbours, calling `seen(k, b)` for
-/// its `k`-th neighbour `b` (the pre-pass's record of the list, or nothing).
+/// its `k`-th neighbour `b` (the pre-pass's record of the list, or nothing). The pairs go
+/// through `block` as the force loop's do (`pair_block.rs`): the kernel's gradient factor and
+/// the volumes in SIMD lanes, the sums in the query's order.
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn prepass_gradient<V: Vector, K: Kernel, D: DensityDiffusion<V>>(
+    block: &mut PairBlock<V, D::Gradient>,
     a: usize,
     core: &Core<V>,
     pt: &PairTerms<V, KernelFn<K, V>, D, Inviscid>,
     inputs: &DdtInputs<'_, V, D>,
+    isa: Isa,
     mut seen: impl FnMut(usize, usize),
 ) -> (D::Gradient, usize) {
     let fluid = &core.fluid;
     let n = fluid.n_active;
-    let (eos, m, ddt) = (core.eos, core.params.mass, pt.ddt);
-    let rho_a = fluid.rho[a];
-    let rho_ddt_a = inputs.rho(a, rho_a);
+    let (pos, rho) = (&fluid.pos[..n], &fluid.rho[..n]);
+    let rho_a = rho[a];
+    let centre = PrepassCentre {
+        rho_ddt: inputs.rho(a, rho_a),
+        c: core.eos.sound_speed(rho_a),
+    };
+    let mass = core.params.mass;
     let init = (D::Accumulator::default(), 0usize);
-    let (acc, count) = core.fluid_grid.fold_neighbors(
-        fluid.pos[a],
-        &fluid.pos[..n],
-        init,
-        |(mut acc, k), b, r_ab, r2| {
-            if b == a {
-                return (acc, k);
-            }
-            seen(k, b);
-            let rho_b = fluid.rho[b];
-            let rho_ddt_b = inputs.rho(b, rho_b);
-            let geometry = pt.geometry(r_ab, r2);
-            let pair = pt.ddt_pair(&geometry, rho_ddt_a, eos.sound_speed(rho_a), rho_ddt_b, rho_b);
-            ddt.prepass_pair(&mut acc, &pair, m / rho_b);
-            (acc, k + 1)
-        },
-    );
-    (ddt.prepass_finish(acc), count)
+    let flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+        let rho_b = |b: usize| (rho[b], inputs.rho(b, rho[b]));
+        blk.flush_prepass(s, pt, &centre, mass, rho_b, &mut seen, isa)
+    };
+    let (acc, count) = offer_neighbours(block, init, &core.fluid_grid, pos[a], pos, a, isa, flush);
+    (pt.ddt.prepass_finish(acc), count)
 }
 
 /// DBC's wall continuity, `drho_k/dt = sum_b m_b (v_k - v_b) . grad_k W_kb` over the active

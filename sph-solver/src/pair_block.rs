@@ -20,11 +20,14 @@ use crate::viscosity::Viscosity;
 use compaction::compact_avx2;
 use compaction::{compact_scalar, IDX_LEN};
 use sph_ddt::DensityDiffusion;
-use sph_kernels::{with_kernel, AnyKernel, Kernel, KernelFn, Real, Vector};
+use sph_kernels::{with_kernel, AnyKernel, Components, Kernel, KernelFn, Real, Vector};
 use sph_neighbors::CellGrid;
 use std::sync::OnceLock;
 
 mod compaction;
+mod prepass;
+
+pub(crate) use prepass::PrepassCentre;
 
 /// Pairs per block: enough for the lanes to pay for the loops around them, few enough that the
 /// buffers stay in the L1 cache (2D: about 20 neighbours a particle, 3D about 100).
@@ -130,6 +133,21 @@ fn put<V: Vector>(arrays: &mut [[V::Real; BLOCK]; 3], i: usize, v: V) {
     }
 }
 
+/// Stores the components of a diffusion gradient `g` at `i` of per-component arrays (none for
+/// `()`), written out as [`put`] is.
+#[inline(always)]
+fn put_gradient<R: Real, G: Components<R>>(arrays: &mut [[R; BLOCK]; 3], i: usize, g: G) {
+    if G::COUNT > 0 {
+        arrays[0][i] = g.component(0);
+    }
+    if G::COUNT > 1 {
+        arrays[1][i] = g.component(1);
+    }
+    if G::COUNT > 2 {
+        arrays[2][i] = g.component(2);
+    }
+}
+
 /// Where a block's neighbours come from: the fluid or the walls.
 pub(crate) trait NeighbourSource<V: Vector, G> {
     /// True for the walls: a block of them counts in [`PairSums::wall_pairs`].
@@ -153,7 +171,11 @@ pub(crate) struct PairBlock<V: Vector, G> {
     press: [V::Real; BLOCK],
     weight: [V::Real; BLOCK],
     rho_ddt: [V::Real; BLOCK],
-    grad: [G; BLOCK],
+    /// The neighbours' diffusion gradients, one array per component (the first
+    /// `G::COUNT` used): an array of vectors would be read with a stride, which keeps the
+    /// compiler from putting the pairs in lanes.
+    grad: [[V::Real; BLOCK]; 3],
+    _gradient: core::marker::PhantomData<G>,
     /// The terms ([`PairTerm`]), one array per scalar.
     t_press: [[V::Real; BLOCK]; 3],
     t_visc: [[V::Real; BLOCK]; 3],
@@ -162,7 +184,7 @@ pub(crate) struct PairBlock<V: Vector, G> {
     t_vr: [V::Real; BLOCK],
 }
 
-impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
+impl<V: Vector, G: Components<V::Real> + Default> PairBlock<V, G> {
     /// An empty block.
     pub fn new() -> Self {
         let z = [V::Real::ZERO; BLOCK];
@@ -177,7 +199,8 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             press: z,
             weight: z,
             rho_ddt: z,
-            grad: [G::default(); BLOCK],
+            grad: [z; 3],
+            _gradient: core::marker::PhantomData,
             t_press: [z; 3],
             t_visc: [z; 3],
             t_cont: z,
@@ -329,7 +352,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
             self.press[i] = b.press;
             self.weight[i] = b.weight;
             self.rho_ddt[i] = rho_ddt;
-            self.grad[i] = b.grad;
+            put_gradient(&mut self.grad, i, b.grad);
         }
         // the diffusion term is computed for every pair, and joins the sums only where
         // `diffuse` (`PairSums::take`): one copy of the pair loop instead of one per value of the
@@ -407,7 +430,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
                 rho: self.rho[i],
                 press: self.press[i],
                 weight: self.weight[i],
-                grad: self.grad[i],
+                grad: G::from_components(|d| self.grad[d][i]),
             };
             let r_ab = V::from_fn(|d| self.r[d][i]);
             let rho_ddt = self.rho_ddt[i];
@@ -427,7 +450,7 @@ impl<V: Vector, G: Copy + Default> PairBlock<V, G> {
 /// neighbours its query finds.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub(crate) fn offer_neighbours<V: Vector, G: Copy + Default, S: Copy, F>(
+pub(crate) fn offer_neighbours<V: Vector, G: Components<V::Real> + Default, S: Copy, F>(
     block: &mut PairBlock<V, G>,
     sums: S,
     grid: &CellGrid<V>,

@@ -195,3 +195,92 @@ fn a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono_laminar_single() {
     let grad = |r: &mut Random| Vec2::new((r.next() - 0.5) as f32, (r.next() - 0.5) as f32);
     block_matches_pair_loop::<Vec2, _, _>(ddt, visc, &[700, 1, 63, 64, 65], grad);
 }
+
+/// The diffusion pre-pass through a block ([`PairBlock::flush_prepass`]) against the pair-by-pair
+/// pre-pass: the same neighbours recorded in the same order, and bitwise the same gradient, for
+/// every kernel and instruction set (as [`block_matches_pair_loop`]).
+fn prepass_matches_pair_loop<V: Vector, D: DensityDiffusion<V>>(ddt: D, rows: &[usize]) {
+    for which in BuiltinKernel::ALL {
+        let r = <V::Real as Real>::from_f64;
+        let h = 0.03;
+        let kernel = AnyKernel::<V>::new(which, r(h));
+        let cutoff2 = kernel.support_squared();
+        let mut rng = Random::new();
+        let n: usize = rows.iter().sum();
+        type P<V> = <V as Vector>::Position;
+        let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
+        let pos: Vec<P<V>> = (0..n)
+            .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
+            .collect();
+        let rho: Vec<V::Real> = (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect();
+        let rho_ddt: Vec<V::Real> = (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect();
+        let (mass, skip) = (r(0.4), 7);
+        let centre = PrepassCentre {
+            rho_ddt: r(1000.5),
+            c: r(40.0),
+        };
+        with_kernel!(&kernel, k => {
+            let pt = PairTerms {
+                kernel: *k,
+                eos: Tait::new(r(1000.0), r(40.0)),
+                eta2: r(0.01 * h * h),
+                ddt,
+                visc: crate::viscosity::Inviscid,
+            };
+            let mut acc = D::Accumulator::default();
+            let mut order = Vec::new();
+            for (b, &xb) in pos.iter().enumerate() {
+                let r_ab = V::from_position(x - xb);
+                let r2 = r_ab.length_squared();
+                if r2 < cutoff2 && b != skip {
+                    let pair = pt.ddt_pair(&pt.geometry(r_ab, r2), centre.rho_ddt, centre.c, rho_ddt[b], rho[b]);
+                    ddt.prepass_pair(&mut acc, &pair, mass / rho[b]);
+                    order.push(b);
+                }
+            }
+            let expected = ddt.prepass_finish(acc);
+            assert!(order.len() > 2 * BLOCK, "{} pairs: the block must flush more than once", order.len());
+            let bits = |g: &D::Gradient| -> Vec<u64> {
+                (0..<D::Gradient as Components<V::Real>>::COUNT).map(|d| g.component(d).to_f64().to_bits()).collect()
+            };
+            assert!(bits(&expected).iter().any(|&b| b != 0), "a gradient to compare");
+            let mut isas = vec![Isa::Baseline];
+            if Isa::widest() != Isa::Baseline {
+                isas.push(Isa::widest());
+            }
+            for isa in isas {
+                let mut block = PairBlock::<V, D::Gradient>::new();
+                let mut seen = Vec::new();
+                let mut flush = |blk: &mut PairBlock<V, D::Gradient>, s| {
+                    blk.fill_offsets(x, &pos);
+                    let rho_b = |b: usize| (rho[b], rho_ddt[b]);
+                    blk.flush_prepass(s, &pt, &centre, mass, rho_b, |k, b| seen.push((k, b)), isa)
+                };
+                let mut sums = (D::Accumulator::default(), 0);
+                let mut start = 0;
+                for &len in rows {
+                    let row = &pos[start..start + len];
+                    sums = block.offer_row(sums, x, row, start, cutoff2, skip, isa, &mut flush);
+                    start += len;
+                }
+                sums = flush(&mut block, sums);
+                assert_eq!(sums.1, order.len(), "{which:?} {isa:?}");
+                let recorded: Vec<(usize, usize)> = order.iter().copied().enumerate().collect();
+                assert_eq!(seen, recorded, "{which:?} {isa:?}");
+                assert_eq!(bits(&ddt.prepass_finish(sums.0)), bits(&expected), "{which:?} {isa:?}");
+            }
+        });
+    }
+}
+
+#[test]
+fn the_prepass_in_a_block_sums_bitwise_what_a_pair_loop_sums_2d_antuono() {
+    let ddt = Antuono::new(0.1, 0.03, 40.0, NearWall::SwitchOff);
+    prepass_matches_pair_loop::<DVec2, _>(ddt, &[700, 1, 63, 64, 65]);
+}
+
+#[test]
+fn the_prepass_in_a_block_sums_bitwise_what_a_pair_loop_sums_3d_green_single() {
+    let ddt = sph_ddt::Green::<f32>::new(1.0, NearWall::SwitchOff);
+    prepass_matches_pair_loop::<Vec3, _>(ddt, &[150, 10, 0, 700, 90]);
+}
