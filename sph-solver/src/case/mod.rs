@@ -22,6 +22,7 @@ pub mod normals;
 mod overlaps;
 mod parse;
 mod periodic;
+mod point_bins;
 mod probes;
 pub use probes::velocity_suffixes;
 mod run_name;

@@ -24,7 +24,8 @@
 //! that ghost lies in the walls, the particle is *exposed* with no normal, and the case is refused
 //! ([`NormalReport::exposed`]).
 
-use std::collections::HashMap;
+use super::point_bins::PointBins;
+use rayon::prelude::*;
 
 /// `2 (clamp(x, lo, hi) - x)` for a tank particle.
 pub fn tank_normal(x: &[f64; 3], lo: &[f64], hi: &[f64], dim: usize) -> [f64; 3] {
@@ -104,64 +105,27 @@ pub struct NormalReport {
     pub exposed: Vec<usize>,
 }
 
-struct Occupancy {
-    grid: HashMap<[i64; 3], Vec<usize>>,
-    dp: f64,
-    dim: usize,
-}
-
-impl Occupancy {
-    fn cell(&self, x: &[f64; 3]) -> [i64; 3] {
-        let mut c = [0i64; 3];
-        for d in 0..self.dim {
-            c[d] = (x[d] / self.dp).floor() as i64;
-        }
-        c
-    }
-
-    /// True when a wall particle lies within `r` (`r <= dp`) of `x`.
-    fn near(&self, pos: &[[f64; 3]], x: &[f64; 3], r: f64) -> bool {
-        let c = self.cell(x);
-        let dim = self.dim;
-        let span = |d: usize| if d < dim { -1..=1 } else { 0..=0 };
-        for i in span(0) {
-            for j in span(1) {
-                for l in span(2) {
-                    if let Some(list) = self.grid.get(&[c[0] + i, c[1] + j, c[2] + l]) {
-                        for &w in list {
-                            let d2: f64 = (0..dim).map(|d| (pos[w][d] - x[d]).powi(2)).sum();
-                            if d2 < r * r {
-                                return true;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        false
-    }
+/// What [`resolve_normals`] chose for one wall particle.
+enum Choice {
+    Normal([f64; 3]),
+    Buried,
+    Exposed,
 }
 
 /// Chooses each wall particle's normal among its candidates (see the module documentation);
-/// `h` is the smoothing length (the reach of a fluid particle is `2h`).
+/// `h` is the smoothing length (the reach of a fluid particle is `2h`). The particles are
+/// taken in parallel, each on its own, so the report does not depend on the thread count.
 pub fn resolve_normals(
     pos: &[[f64; 3]],
     candidates: &[Vec<[f64; 3]>],
     dp: f64,
     h: f64,
     dim: usize,
-    reachable: &dyn Fn(&[f64; 3]) -> bool,
+    reachable: &(dyn Fn(&[f64; 3]) -> bool + Sync),
 ) -> NormalReport {
-    let mut occ = Occupancy {
-        grid: HashMap::new(),
-        dp,
-        dim,
-    };
-    for (i, x) in pos.iter().enumerate() {
-        let c = occ.cell(x);
-        occ.grid.entry(c).or_default().push(i);
-    }
-    let mut report = NormalReport::default();
+    let bins = PointBins::new(pos, dp, dim);
+    // a wall particle within `r` (`r <= dp`) of `x`
+    let occupied = |x: &[f64; 3], r: f64| bins.near(pos, x, r, |_| true).is_some();
     let reach = (2.0 * h / dp).ceil() as i64;
     let valid_ghost = |x: &[f64; 3], n: &[f64; 3]| {
         let len2: f64 = n.iter().map(|v| v * v).sum();
@@ -169,12 +133,11 @@ pub fn resolve_normals(
         for d in 0..dim {
             g[d] = x[d] + n[d];
         }
-        len2 > 0.0 && len2.is_finite() && !occ.near(pos, &g, 0.75 * dp)
+        len2 > 0.0 && len2.is_finite() && !occupied(&g, 0.75 * dp)
     };
-    for (k, x) in pos.iter().enumerate() {
+    let choose = |k: usize, x: &[f64; 3]| {
         if let Some(n) = candidates[k].iter().find(|n| valid_ghost(x, n)) {
-            report.normal.push(*n);
-            continue;
+            return Choice::Normal(*n);
         }
         // no candidate: the nearest empty site the fluid can reach within 2h, if any
         let r = |d: usize| if d < dim { -reach..=reach } else { 0..=0 };
@@ -188,30 +151,42 @@ pub fn resolve_normals(
                         continue;
                     }
                     let site = [x[0] + o[0], x[1] + o[1], x[2] + o[2]];
-                    if reachable(&site) && !occ.near(pos, &site, 0.5 * dp) {
+                    if reachable(&site) && !occupied(&site, 0.5 * dp) {
                         nearest = Some((d2, o));
                     }
                 }
             }
         }
-        match nearest {
-            None => {
-                report.normal.push([0.0; 3]);
-                report.buried += 1;
-            }
-            Some((d2, o)) => {
-                // the wall surface lies dp/2 before that site, on the way from x_k: mirror
-                // through it (the corner between two walls the fluid fills)
-                let len = d2.sqrt();
-                let n = o.map(|v| 2.0 * v * (len - 0.5 * dp) / len);
-                if valid_ghost(x, &n) {
-                    report.normal.push(n);
-                } else {
-                    report.normal.push([0.0; 3]);
-                    report.exposed.push(k);
-                }
-            }
+        let Some((d2, o)) = nearest else {
+            return Choice::Buried;
+        };
+        // the wall surface lies dp/2 before that site, on the way from x_k: mirror through it
+        // (the corner between two walls the fluid fills)
+        let len = d2.sqrt();
+        let n = o.map(|v| 2.0 * v * (len - 0.5 * dp) / len);
+        if valid_ghost(x, &n) {
+            Choice::Normal(n)
+        } else {
+            Choice::Exposed
         }
+    };
+    let choices: Vec<Choice> = pos.par_iter().enumerate().map(|(k, x)| choose(k, x)).collect();
+    let mut report = NormalReport {
+        normal: Vec::with_capacity(pos.len()),
+        ..Default::default()
+    };
+    for (k, c) in choices.into_iter().enumerate() {
+        report.normal.push(match c {
+            Choice::Normal(n) => n,
+            Choice::Buried => {
+                report.buried += 1;
+                [0.0; 3]
+            }
+            Choice::Exposed => {
+                report.exposed.push(k);
+                [0.0; 3]
+            }
+        });
     }
     report
 }
