@@ -133,21 +133,6 @@ fn put<V: Vector>(arrays: &mut [[V::Real; BLOCK]; 3], i: usize, v: V) {
     }
 }
 
-/// Stores the components of a diffusion gradient `g` at `i` of per-component arrays (none for
-/// `()`), written out as [`put`] is.
-#[inline(always)]
-fn put_gradient<R: Real, G: Components<R>>(arrays: &mut [[R; BLOCK]; 3], i: usize, g: G) {
-    if G::COUNT > 0 {
-        arrays[0][i] = g.component(0);
-    }
-    if G::COUNT > 1 {
-        arrays[1][i] = g.component(1);
-    }
-    if G::COUNT > 2 {
-        arrays[2][i] = g.component(2);
-    }
-}
-
 /// Where a block's neighbours come from: the fluid or the walls.
 pub(crate) trait NeighbourSource<V: Vector, G> {
     /// True for the walls: a block of them counts in [`PairSums::wall_pairs`].
@@ -157,7 +142,7 @@ pub(crate) trait NeighbourSource<V: Vector, G> {
 }
 
 /// One particle's gathered neighbours and their terms (see the module).
-pub(crate) struct PairBlock<V: Vector, G> {
+pub(crate) struct PairBlock<V: Vector, G: Components<V::Real>> {
     len: usize,
     /// The neighbours' sorted indices; room past [`BLOCK`] for a compaction's overflow.
     idx: [u32; IDX_LEN],
@@ -171,11 +156,10 @@ pub(crate) struct PairBlock<V: Vector, G> {
     press: [V::Real; BLOCK],
     weight: [V::Real; BLOCK],
     rho_ddt: [V::Real; BLOCK],
-    /// The neighbours' diffusion gradients, one array per component (the first
-    /// `G::COUNT` used): an array of vectors would be read with a stride, which keeps the
+    /// The neighbours' diffusion gradients, one array per component (nothing for a scheme
+    /// without them): an array of vectors would be read with a stride, which keeps the
     /// compiler from putting the pairs in lanes.
-    grad: [[V::Real; BLOCK]; 3],
-    _gradient: core::marker::PhantomData<G>,
+    grad: G::Arrays<BLOCK>,
     /// The terms ([`PairTerm`]), one array per scalar.
     t_press: [[V::Real; BLOCK]; 3],
     t_visc: [[V::Real; BLOCK]; 3],
@@ -199,8 +183,7 @@ impl<V: Vector, G: Components<V::Real> + Default> PairBlock<V, G> {
             press: z,
             weight: z,
             rho_ddt: z,
-            grad: [z; 3],
-            _gradient: core::marker::PhantomData,
+            grad: G::zeroed(),
             t_press: [z; 3],
             t_visc: [z; 3],
             t_cont: z,
@@ -352,7 +335,7 @@ impl<V: Vector, G: Components<V::Real> + Default> PairBlock<V, G> {
             self.press[i] = b.press;
             self.weight[i] = b.weight;
             self.rho_ddt[i] = rho_ddt;
-            put_gradient(&mut self.grad, i, b.grad);
+            G::store(&mut self.grad, i, b.grad);
         }
         // the diffusion term is computed for every pair, and joins the sums only where
         // `diffuse` (`PairSums::take`): one copy of the pair loop instead of one per value of the
@@ -430,7 +413,7 @@ impl<V: Vector, G: Components<V::Real> + Default> PairBlock<V, G> {
                 rho: self.rho[i],
                 press: self.press[i],
                 weight: self.weight[i],
-                grad: G::from_components(|d| self.grad[d][i]),
+                grad: G::load(&self.grad, i),
             };
             let r_ab = V::from_fn(|d| self.r[d][i]);
             let rho_ddt = self.rho_ddt[i];
