@@ -9,8 +9,8 @@ use crate::viscosity::Inviscid;
 use sph_ddt::DensityDiffusion;
 use sph_kernels::{Components, Kernel, KernelFn, Real, Vector};
 
-/// The particle `a` whose pre-pass sums are taken: its density, the density the scheme
-/// diffuses, and its sound speed `c(rho_a)`.
+/// The particle `a` whose pre-pass sums are taken: the density the scheme diffuses for it
+/// (`DensityDiffusion::diffused_density`) and its sound speed `c(rho_a)`.
 #[derive(Clone, Copy)]
 pub(crate) struct PrepassCentre<R> {
     pub rho_ddt: R,
