@@ -332,8 +332,8 @@ impl<V: Vector, D: DensityDiffusion<V>> DdtInputs<'_, V, D> {
     /// pairs gathers its neighbours, from the height in the position the block has just read for
     /// the pair's offset: an array of shifted densities, filled once per evaluation, cost the
     /// force loop a second gather by the neighbours' indices (Fourtakas 12 % over no diffusion
-    /// with it, 9-10 % without; docs/performance.md, "Density diffusion schemes"). The same operations on
-    /// the same values, so the same bits.
+    /// with it, 5-10 % without, by repeat; docs/performance.md, "Density diffusion schemes"). The
+    /// same operations on the same values, so the same bits.
     #[inline(always)]
     fn rho(&self, a: usize, rho_a: V::Real) -> V::Real {
         if D::SHIFTS_DENSITY {

@@ -9,7 +9,7 @@ use sph_ddt::DensityDiffusion;
 use sph_kernels::{AnyKernel, Vector};
 
 /// The terms of a [`Solver`](crate::Solver), and what only they use: the diffusion pre-pass's
-/// gradients and neighbour list, and the diffused densities. The solver is generic over the
+/// gradients and neighbour list. The solver is generic over the
 /// diffusion, wall model and viscosity; the kernel is a value, matched where a block of pairs
 /// is computed (`pair_block.rs`) and where a loop over particles starts.
 #[derive(Debug)]

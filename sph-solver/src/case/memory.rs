@@ -19,7 +19,7 @@ use super::{DdtScheme, Precision};
 ///
 /// These sum to 321 B in 3D and 241 B in 2D. The case's built particles are not counted: the run
 /// takes them out of the case as it builds the solver, and writes its output frames from the
-/// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 190 B a
+/// solver's arrays without a copy. Measured in 3D (docs/performance.md, "Memory in 3D"): 184 B a
 /// particle at 2.9 million particles with DBC, 212 B with mDBC, 206 B at 275 000 with DBC, where
 /// the process's own 10 MB (program and threads) are 37 B a particle; a wall particle carries
 /// the ghost vectors and the walls' own motion only with mDBC or moving walls, so the count
@@ -122,8 +122,8 @@ pub fn format_count(n: f64) -> String {
 mod tests {
     use super::*;
 
-    /// The parts of the documentation: 216 + 97 + 8 + 8 B in 3D, 160 + 73 + 8 + 8 in 2D; in
-    /// single precision 136 + 77 + 8 + 8 and 100 + 57 + 8 + 8.
+    /// The parts of the documentation: 216 + 89 + 8 + 8 B in 3D, 160 + 65 + 8 + 8 in 2D; in
+    /// single precision 144 + 73 + 8 + 8 and 108 + 53 + 8 + 8.
     #[test]
     fn state_bytes_are_the_documented_sums() {
         assert_eq!(state_bytes(3, Precision::Double), 321.0);

@@ -47,6 +47,16 @@ impl<V: Vector, G: Copy> NeighbourSource<V, G> for Fields<V, G> {
     }
 }
 
+/// A particle's position `x` and `n` candidates around it, in a cube of side `3 x 2h`: about a
+/// sixth inside the support in 3D. Double precision whatever `V`'s, as the solver's positions.
+fn candidates<V: Vector>(rng: &mut Random, n: usize, h: f64) -> (V::Position, Vec<V::Position>) {
+    let x = V::Position::from_fn(|d| 0.1 * (d + 1) as f64);
+    let pos = (0..n)
+        .map(|_| x + V::Position::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
+        .collect();
+    (x, pos)
+}
+
 /// Offers `n` random candidates around `x` to a block in rows of the given lengths (longer
 /// than a block, so it flushes inside a row), then the same candidates one by one to the
 /// pair-by-pair loop, and compares the sums, for every kernel (the block matches the solver's,
@@ -76,12 +86,7 @@ fn block_matches_pair_loop<V, D, Vi>(
         let cutoff2 = kernel.support_squared();
         let mut rng = Random::new();
         let n: usize = rows.iter().sum();
-        type P<V> = <V as Vector>::Position;
-        let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
-        // candidates in a cube of side 3 * 2h around x: about a sixth inside the support in 3D
-        let pos: Vec<P<V>> = (0..n)
-            .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
-            .collect();
+        let (x, pos) = candidates::<V>(&mut rng, n, h);
         let f = Fields::<V, D::Gradient> {
             vel: (0..n).map(|_| V::from_fn(|_| r(rng.next() - 0.5))).collect(),
             rho: (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect(),
@@ -207,11 +212,7 @@ fn prepass_matches_pair_loop<V: Vector, D: DensityDiffusion<V>>(ddt: D, rows: &[
         let cutoff2 = kernel.support_squared();
         let mut rng = Random::new();
         let n: usize = rows.iter().sum();
-        type P<V> = <V as Vector>::Position;
-        let x = P::<V>::from_fn(|d| 0.1 * (d + 1) as f64);
-        let pos: Vec<P<V>> = (0..n)
-            .map(|_| x + P::<V>::from_fn(|_| (rng.next() - 0.5) * 6.0 * h))
-            .collect();
+        let (x, pos) = candidates::<V>(&mut rng, n, h);
         let rho: Vec<V::Real> = (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect();
         let rho_ddt: Vec<V::Real> = (0..n).map(|_| r(990.0 + 20.0 * rng.next())).collect();
         let (mass, skip) = (r(0.4), 7);
