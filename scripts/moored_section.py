@@ -13,7 +13,9 @@ depth, default 1.0 m):
   reflected waves (Mansard & Funke 1980), with `k` from the linear dispersion relation;
 - it prints the incident amplitude `A_I`, the reflection coefficient `|A_R| / |A_I|`, and the
   body's heave over `A_I`, its roll over `k A_I`, and its roll in degrees for a wave of height
-  0.024 m (scaled by `0.012 / A_I`, the height of the experiment it is compared with).
+  0.024 m (scaled by `0.012 / A_I`, the height of the experiment it is compared with), and the
+  first harmonics of the fluid's force and moment on it over `A_I` (for a body held fixed, the
+  wave's exciting force).
 """
 import math
 import sys
@@ -41,7 +43,8 @@ def main():
     x_body = sum(float(r[f"{body}.x"]) for r in bodies) / len(bodies)
     motion = {
         name: abs(first_harmonic(tb, [float(r[f"{body}.{col}"]) for r in bodies], omega))
-        for name, col in (("sway", "x"), ("heave", "z"), ("roll", "angle"))
+        for name, col in (("sway", "x"), ("heave", "z"), ("roll", "angle"), ("fx", "fx"), ("fz", "fz"),
+                          ("moment", "moment"))
     }
 
     amp_i, refl, amps, xs = incident(out, lo, hi, omega, k, x_body - 0.5)
@@ -55,6 +58,8 @@ def main():
     roll_deg = math.degrees(motion["roll"])
     print(f"roll amplitude {roll_deg:.3f} deg, roll/(k A_I) = {motion['roll'] / (k * amp_i):.3f},"
           f" at A = 0.012 m: {roll_deg * 0.012 / amp_i:.3f} deg")
+    print(f"fluid force on the body per A_I: horizontal {motion['fx'] / amp_i:.0f} N/m^2, vertical"
+          f" {motion['fz'] / amp_i:.0f} N/m^2, moment {motion['moment'] / amp_i:.0f} N/m")
 
 
 if __name__ == "__main__":

@@ -7,9 +7,17 @@ Usage: moored_section_variant.py CASE VARIANT ...   (CASE rewritten in place)
 VARIANT, any of:
 - `heave`: the section held to heave only (sway and roll fixed), without its springs and its
   sway damper;
+- `fixed`: the section held where it was built (every degree of freedom fixed), without its
+  springs and dampers: the wave's exciting force on it (`section.fz`, `section.fx`,
+  `section.moment` in bodies.csv);
 - `alpha=X`: artificial viscosity `alpha = X` instead of 0.01;
 - `nu=X`: laminar viscosity of kinematic viscosity `X` (m^2/s) instead of the artificial one;
 - `dbc`: DBC walls instead of mDBC;
+- `ddt=S`: density diffusion scheme `S` (`None`, `Molteni`, `Antuono`, ...) instead of
+  Fourtakas, with `delta` kept;
+- `delta=X`: the diffusion's `delta = X` instead of 0.1;
+- `cfl=X`: the time step's CFL number `X` instead of 0.2;
+- `square`: the section's corners square, not rounded to the bilge radius;
 - `no-body`: the flume without the section, with gauges every 0.25 m from 1.0 to 5.5 m (the
   waves' decay along it).
 """
@@ -29,6 +37,12 @@ def main():
             s = s.replace("pause: 1.0,", "pause: 1.0,\n                fixed: [Surge, Pitch],")
             if n != 1 or "fixed: [Surge, Pitch]" not in s:
                 sys.exit(f"{path}: not the moored section's floating spec")
+        elif v == "fixed":
+            s, n = re.subn(r"\n\s*springs: \[.*?\n\s*\],", "", s, flags=re.S)
+            s, m = re.subn(r"\n\s*dampers: \[.*?\],", "", s)
+            s = s.replace("pause: 1.0,", "pause: 1.0,\n                fixed: [Surge, Heave, Pitch],")
+            if n != 1 or m != 1:
+                sys.exit(f"{path}: not the moored section's floating spec")
         elif v.startswith("alpha="):
             s, n = re.subn(r"Artificial\(alpha: [0-9.e-]+\)", f"Artificial(alpha: {v[6:]})", s)
             if n != 1:
@@ -41,6 +55,22 @@ def main():
             s, n = re.subn(r"boundary: Mdbc\(\),", "boundary: Dbc,", s)
             if n != 1:
                 sys.exit(f"{path}: no mDBC walls to change")
+        elif v.startswith("ddt="):
+            s, n = re.subn(r"ddt: \(scheme: \w+,", f"ddt: (scheme: {v[4:]},", s)
+            if n != 1:
+                sys.exit(f"{path}: no diffusion scheme to change")
+        elif v.startswith("delta="):
+            s, n = re.subn(r"delta: [0-9.e-]+\)", f"delta: {v[6:]})", s)
+            if n != 1:
+                sys.exit(f"{path}: no diffusion delta to change")
+        elif v.startswith("cfl="):
+            s, n = re.subn(r"cfl: [0-9.e-]+\)", f"cfl: {v[4:]})", s)
+            if n != 1:
+                sys.exit(f"{path}: no CFL number to change")
+        elif v == "square":
+            s, n = re.subn(r" corner_radius: Some\([0-9.]+\),", "", s)
+            if n != 1:
+                sys.exit(f"{path}: no rounded section to make square")
         elif v == "no-body":
             s, n = re.subn(r"\), \(\n\s*min: \[3\.4, 0\.8\].*?\n        \)\],", ")],", s, flags=re.S)
             gauges = ", ".join(f'(name: "eta_{1 + 0.25 * i:g}", at: [{1 + 0.25 * i:g}])' for i in range(19))

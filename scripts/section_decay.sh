@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The heave free decay of the moored section's body (docs/floating.md, "Heave decay"): the box of
+# The heave free decay of the moored section's body (docs/floating.md, "Heave decay"): the body of
 # cases/moored_section2d.ron (B = 0.4 m, draft 0.2 m, its mass, centre of gravity and inertia)
-# alone in a tank 4 m wide filled to 1.0 m, held 0.03 m above its floating position for 1 s
-# (`pause`) and released in heave only, at B/dp = 10, 14 and 20; then scripts/heave_decay.py
+# alone in a tank 4 m wide filled to 1.0 m, held 0.04 m above its floating position for 1 s
+# (`pause`) and released in heave only, at B/dp = 10, 20 and 30; then scripts/heave_decay.py
 # over the three extrema after the release against the natural period measured in the
 # experiment's decay tests, 1.17 s (Sundsdal et al. 2025). The waves the body makes come back
 # from the tank's walls about 4 s after the release.
@@ -11,12 +11,16 @@
 #   SPH: the sph binary (default target/release/sph); DIR: where the runs go (default
 #   section-decay-runs; each run in DIR/bN, refused by sph if it holds an earlier run);
 #   B/dp: the resolutions (default 10 20 30; others must put 0.04 m on whole dp).
+# The section's corners are rounded to the model's bilge radius, 0.0512 m, as in the moored
+# case; SQUARE=1 in the environment leaves them square.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 sph="${1:-$here/target/release/sph}"
 dir="${2:-section-decay-runs}"
 shift $(( $# > 2 ? 2 : $# ))
 resolutions=("${@:-10 20 30}")
+corners=" corner_radius: Some(0.0512),"
+[ "${SQUARE:-0}" = 1 ] && corners=""
 mkdir -p "$dir"
 for n in ${resolutions[@]}; do
   # the section's height the model's 0.256 m rounded up to whole dp
@@ -43,7 +47,7 @@ print(dp, 0.84 + math.ceil(0.256 / dp - 1e-9) * dp)")
         fluid: [(min: [0.0, 0.0], max: [4.0, 1.0], hydrostatic: true)],
         tanks: [(min: [0.0, 0.0], max: [4.0, 1.4], layers: 3, open_top: true, name: "tank")],
         walls: [(
-            min: [1.8, 0.84], max: [2.2, $top], name: Some("section"),
+            min: [1.8, 0.84], max: [2.2, $top], name: Some("section"),$corners
             floating: Some((
                 mass: Some(79.86),
                 centre: Some([2.0, 0.946]),

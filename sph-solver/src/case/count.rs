@@ -4,6 +4,7 @@
 //! Every count is an `f64`, exact below 2^53 and never overflowing, so a `dp` of 1e-9 m or a
 //! tank of 1e6 m gives a number (1e18, 1e24, ...) to refuse rather than a wrapped integer.
 
+use super::box_shape::BoxShape;
 use super::cylinder::CylinderShape;
 use super::geometry::{lattice_count, TankLattice};
 use super::Geometry;
@@ -27,8 +28,9 @@ pub struct ItemCount {
 
 /// The particles of every item, in case-file order (fluid boxes, tanks, wall boxes,
 /// cylinders). Fluid boxes count their whole lattice ([`lattice_count`] per axis): an upper bound
-/// where solid cylinders displace fluid or a circular tank clips the box, exact otherwise. Tanks
-/// ([`TankLattice::wall_count`]), wall boxes and cylinders ([`cylinder_count`]) are exact.
+/// where solid cylinders or floating and rounded wall boxes displace fluid or a circular tank
+/// clips the box, exact otherwise. Tanks ([`TankLattice::wall_count`]), wall boxes
+/// ([`BoxShape::wall_count`]) and cylinders ([`cylinder_count`]) are exact.
 pub fn count_items(geo: &Geometry, cylinders: &[CylinderShape], dp: f64, dim: usize) -> Vec<ItemCount> {
     let boxed = |lo: &[f64], hi: &[f64]| -> f64 {
         (0..dim).map(|d| lattice_count(lo[d], hi[d], dp) as f64).product()
@@ -57,7 +59,7 @@ pub fn count_items(geo: &Geometry, cylinders: &[CylinderShape], dp: f64, dim: us
     for (i, w) in geo.walls.iter().enumerate() {
         items.push(ItemCount {
             field: format!("geometry.walls[{i}]"),
-            count: boxed(&w.min, &w.max),
+            count: BoxShape::of(w, dim).wall_count(dp),
         });
     }
     for (i, c) in cylinders.iter().enumerate() {

@@ -347,4 +347,4 @@ impl CylinderShape {
 
 #[cfg(test)]
 #[path = "cylinder_tests.rs"]
-mod tests;
+pub(super) mod tests;

@@ -214,8 +214,9 @@ fn a_cylindrical_can_mirrors_into_its_fluid() {
     assert!(r.exposed.is_empty() && r.buried == 0, "{r:?}");
 }
 
-/// A 2D tank of 1 m x 0.6 m, water 0.5 m deep, `dp` = 0.01, mDBC; `extra` goes into `geometry`.
-fn case_2d(extra: &str) -> String {
+/// A 2D tank of 1 m x 0.6 m, water 0.5 m deep, `dp` = 0.01, mDBC; `extra` goes into `geometry`
+/// (also the wall boxes' tests, `box_shape_tests.rs`).
+pub(in crate::case) fn case_2d(extra: &str) -> String {
     format!(
         r#"(
     dimension: 2,

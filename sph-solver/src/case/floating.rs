@@ -1,7 +1,7 @@
 //! The floating bodies of a case: each floating wall item's mass, centre of mass, inertia,
 //! freedom, springs and dampers, from its spec and its particles (docs/floating.md).
 
-use super::{pad, BuiltParticles, Case, CaseError, Checker, DofName, FloatingSpec};
+use super::{pad, BoxShape, BuiltParticles, Case, CaseError, Checker, DofName, FloatingSpec};
 use crate::bodies::{
     ContactLaw, Damper, Dof, FloatingBody, Freedom, LoadTable, MassProperties, RigidBody, Rotation, Spring,
 };
@@ -25,7 +25,7 @@ fn floating_items<'a>(ck: &Checker<'_>, case: &'a Case, dim: usize) -> Result<Ve
     let tanks = geo.tanks.len();
     for (i, w) in geo.walls.iter().enumerate() {
         if let Some(spec) = &w.floating {
-            let volume = (0..dim).map(|d| w.max[d] - w.min[d]).product();
+            let volume = BoxShape::of(w, dim).volume();
             items.push(Item {
                 field: format!("geometry.walls[{i}].floating"),
                 group: (tanks + i) as u32,
@@ -59,13 +59,14 @@ fn floating_items<'a>(ck: &Checker<'_>, case: &'a Case, dim: usize) -> Result<Ve
     Ok(items)
 }
 
-/// The boxes that float, `(min, max)` padded to three components: they displace the fluid.
-pub(super) fn floating_boxes(case: &Case) -> Vec<([f64; 3], [f64; 3])> {
+/// The wall boxes that displace the fluid boxes they lie in: those that float, and those with
+/// rounded edges (whose corners the fluid fills).
+pub(super) fn displacing_boxes(case: &Case, dim: usize) -> Vec<BoxShape> {
     case.geometry
         .walls
         .iter()
-        .filter(|w| w.floating.is_some())
-        .map(|w| (pad(&w.min), pad(&w.max)))
+        .filter(|w| w.floating.is_some() || w.corner_radius.is_some())
+        .map(|w| BoxShape::of(w, dim))
         .collect()
 }
 

@@ -1,14 +1,14 @@
 //! The fluid particles of a case: each box's lattice, clipped by the solid cylinders and the
-//! floating boxes, with its initial velocity and density.
+//! floating or rounded wall boxes, with its initial velocity and density.
 
 use super::shapes::{circular_tanks_around, position_tolerance};
 use super::sound::Sound;
 use super::{
-    fill_box, hydrostatic_density, pad, taylor_green, BuiltParticles, Case, CaseError, Checker,
+    fill_box, hydrostatic_density, pad, taylor_green, BoxShape, BuiltParticles, Case, CaseError, Checker,
     CylinderShape, FluidBox,
 };
 
-/// The fluid of every box into `parts`, less what solid cylinders and floating boxes displace;
+/// The fluid of every box into `parts`, less what solid cylinders and floating or rounded wall boxes displace;
 /// refuses a box that holds no particle and a
 /// Taylor-Green vortex whose pressure no density gives.
 pub(super) fn build_fluid(
@@ -20,7 +20,7 @@ pub(super) fn build_fluid(
     g_down: f64,
     parts: &mut BuiltParticles,
 ) -> Result<(), CaseError> {
-    let displacing = super::floating::floating_boxes(case);
+    let displacing = super::floating::displacing_boxes(case, dim);
     for (i, fb) in case.geometry.fluid.iter().enumerate() {
         let start = parts.fluid_pos.len();
         fill_fluid_box(
@@ -56,9 +56,9 @@ pub(super) fn build_fluid(
 }
 
 /// The lattice of fluid box `i` appended to `pos`, less the particles that solid cylinders and
-/// floating boxes (`displacing`) displace and those outside a circular tank that bounds the box.
-/// A floating box displaces the lattice points closer than `dp` to its outer particles: those
-/// inside it grown by `dp/2`.
+/// floating or rounded wall boxes (`displacing`) displace and those outside a circular tank that
+/// bounds the box. Such a box displaces the lattice points closer than `dp/2` to its surface or
+/// inside it ([`BoxShape::displaces`]).
 #[allow(clippy::too_many_arguments)]
 fn fill_fluid_box(
     ck: &Checker<'_>,
@@ -67,7 +67,7 @@ fn fill_fluid_box(
     dp: f64,
     dim: usize,
     cylinders: &[CylinderShape],
-    displacing: &[([f64; 3], [f64; 3])],
+    displacing: &[BoxShape],
     pos: &mut Vec<[f64; 3]>,
 ) -> Result<(), CaseError> {
     let start = pos.len();
@@ -85,18 +85,17 @@ fn fill_fluid_box(
     if clip.is_empty() && displacing.is_empty() {
         return Ok(());
     }
-    let grow = 0.5 * dp - position_tolerance(dp);
-    let in_box = |p: &[f64; 3], (lo, hi): &([f64; 3], [f64; 3])| {
-        (0..dim).all(|d| p[d] > lo[d] - grow && p[d] < hi[d] + grow)
-    };
+    let tol = position_tolerance(dp);
     let kept: Vec<[f64; 3]> = pos
         .drain(start..)
-        .filter(|p| !clip.iter().any(|c| c.drops(p, dp)) && !displacing.iter().any(|b| in_box(p, b)))
+        .filter(|p| {
+            !clip.iter().any(|c| c.drops(p, dp)) && !displacing.iter().any(|b| b.displaces(p, dp, tol))
+        })
         .collect();
     if kept.is_empty() {
         return Err(ck.fail(
             &format!("geometry.fluid[{i}]"),
-            "every particle of the box lies inside a solid cylinder (within dp/2 of it), a floating box, or outside the circular tank that bounds it".into(),
+            "every particle of the box lies inside a solid cylinder (within dp/2 of it), a floating or rounded wall box, or outside the circular tank that bounds it".into(),
         ));
     }
     pos.extend(kept);

@@ -2,6 +2,7 @@
 //! of its settings and geometry with the field and its line, and the build of its derived
 //! constants, particles and domain into a read-only [`Setup`] ([`prepare`]).
 
+mod box_shape;
 mod build;
 mod checker;
 mod count;
@@ -41,6 +42,7 @@ mod walls;
 #[cfg(test)]
 mod periodic_tests;
 
+pub use box_shape::{rounding_plane, BoxShape, Rounding};
 use checker::{pad, Checker};
 pub use count::{count_items, cylinder_count, ItemCount};
 pub use cylinder::{ring, CylinderShape};

@@ -498,6 +498,15 @@ pub struct WallBox {
     /// it does not; not with `motion`). A floating box displaces the fluid boxes it lies in.
     #[serde(default)]
     pub floating: Option<FloatingSpec>,
+    /// Radius (m) of the box's four edges in one plane, rounded to circular arcs (a ship
+    /// section's bilges): at least `dp/2`, at most half the box's smaller side in that plane.
+    /// A rounded box displaces the fluid boxes it lies in (docs/case-format.md, "Wall box").
+    /// Default: square edges.
+    #[serde(default)]
+    pub corner_radius: Option<f64>,
+    /// 3D only, with `corner_radius`: the axis the rounded edges run along (0 x, 1 y, 2 z).
+    #[serde(default)]
+    pub corner_axis: Option<u32>,
 }
 
 /// A floating rigid body made of one wall item's particles (docs/floating.md).

@@ -2,7 +2,8 @@
 //! wall boxes and cylinders, the fluid boxes' overlaps, the case's size, and fluid inside a
 //! tank when there are tanks.
 
-use super::{overlaps, size, BoundaryKind, Case, CaseError, Checker, CylinderShape, FluidBox, Tank};
+use super::box_shape::rounding_plane;
+use super::{overlaps, size, BoundaryKind, Case, CaseError, Checker, CylinderShape, FluidBox, Tank, WallBox};
 
 /// Why mDBC refuses a wall of one layer: fluid near it sees too little wall to be held off.
 const MDBC_ONE_LAYER: &str = "mDBC needs at least 2 wall layers: with one, fluid goes through the wall (measured in tests/tests/suite/extremes.rs: 90 of 800 particles through in a small dam break; 2 layers hold it); 3 fill the kernel support at h = 1.41 dp";
@@ -28,6 +29,7 @@ pub(super) fn check_shapes(
     }
     for (i, wb) in geo.walls.iter().enumerate() {
         ck.boxed(&format!("geometry.walls[{i}]"), &wb.min, &wb.max, dim)?;
+        check_rounding(ck, case, i, wb, dim)?;
     }
     let cylinders = geo
         .cylinders
@@ -70,6 +72,86 @@ fn check_fluid_box(ck: &Checker<'_>, i: usize, fb: &FluidBox, dim: usize) -> Res
                 format!("the vortex needs a box square in x-y (got {lx} x {ly} m)"),
             ));
         }
+    }
+    Ok(())
+}
+
+/// A wall box's rounded edges: a radius of at least `dp/2` (its particles lie `dp/2` inside the
+/// arc) and at most half the smaller side in their plane, the axis in 3D only, and no periodic
+/// axis the box spans in that plane (its faces there do not exist).
+fn check_rounding(
+    ck: &Checker<'_>,
+    case: &Case,
+    i: usize,
+    wb: &WallBox,
+    dim: usize,
+) -> Result<(), CaseError> {
+    let f = format!("geometry.walls[{i}]");
+    let Some(r) = wb.corner_radius else {
+        if wb.corner_axis.is_some() {
+            return Err(ck.fail(
+                &format!("{f}.corner_axis"),
+                "the axis of rounded edges needs `corner_radius`: give it, or remove this field".into(),
+            ));
+        }
+        return Ok(());
+    };
+    let field = format!("{f}.corner_radius");
+    ck.positive(&field, r)?;
+    let axis = match (dim, wb.corner_axis) {
+        (2, Some(_)) => {
+            return Err(ck.fail(
+                &format!("{f}.corner_axis"),
+                "a 2D box's rounded edges are its corners in the case's plane: remove the field".into(),
+            ))
+        }
+        (2, None) => 1,
+        (_, None) => {
+            return Err(ck.fail(
+                &field,
+                "a 3D box rounds the four edges along one axis: give `corner_axis` (0 x, 1 y, 2 z)".into(),
+            ))
+        }
+        (_, Some(a)) if a > 2 => {
+            return Err(ck.fail(
+                &format!("{f}.corner_axis"),
+                format!("must be 0 (x), 1 (y) or 2 (z) (got {a})"),
+            ))
+        }
+        (_, Some(a)) => a as usize,
+    };
+    let dp = case.dp;
+    if r < 0.5 * dp {
+        return Err(ck.fail(
+            &field,
+            format!(
+                "must be at least dp/2 = {} m: the box's particles lie dp/2 inside its surface, so a smaller arc leaves its corner particles out (got {r})",
+                0.5 * dp
+            ),
+        ));
+    }
+    let plane = rounding_plane(dim, axis);
+    let side = plane.map(|a| wb.max[a] - wb.min[a]);
+    let smaller = side[0].min(side[1]);
+    if r > 0.5 * smaller * (1.0 + 1e-12) {
+        return Err(ck.fail(
+            &field,
+            format!("must be at most half the box's smaller side in the plane of its rounded edges, {} m (got {r})", 0.5 * smaller),
+        ));
+    }
+    let tol = position_tolerance(dp);
+    if let Some(p) = case
+        .periodic
+        .iter()
+        .find(|p| plane.contains(&p.axis) && wb.min[p.axis] <= p.min + tol && wb.max[p.axis] >= p.max - tol)
+    {
+        return Err(ck.fail(
+            &field,
+            format!(
+                "the box spans the periodic axis {} in the plane of its rounded edges, where it has no faces to round",
+                p.axis
+            ),
+        ));
     }
     Ok(())
 }

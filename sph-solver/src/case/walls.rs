@@ -1,9 +1,10 @@
-//! The wall particles of a case: the lattice of each tank, wall box and cylinder with its group,
+//! The wall particles of a case: the lattice of each tank, wall box (square or rounded) and
+//! cylinder with its group,
 //! the overlaps refused, and each particle's normal.
 
 use super::wall_groups::group_fields;
 use super::{
-    fill_box, normals, overlaps, shapes::position_tolerance, tank_walls, BoundaryKind, BuiltParticles, Case,
+    normals, overlaps, shapes::position_tolerance, tank_walls, BoundaryKind, BoxShape, BuiltParticles, Case,
     CaseError, Checker, CylinderShape,
 };
 
@@ -88,7 +89,8 @@ fn wall_lattice(
     }
     for wb in &geo.walls {
         let start = parts.wall_pos.len();
-        fill_box(&wb.min, &wb.max, dp, dim, &mut parts.wall_pos);
+        let shape = BoxShape::of(wb, dim);
+        shape.walls(dp, &mut parts.wall_pos);
         // a box spanning a whole period continues across its ends: no faces there
         let (mut lo, mut hi) = (wb.min.clone(), wb.max.clone());
         for p in &case.periodic {
@@ -98,7 +100,7 @@ fn wall_lattice(
             }
         }
         for x in &parts.wall_pos[start..] {
-            candidates.push(normals::box_candidates(x, &lo, &hi, dim, dp));
+            candidates.push(shape.candidates(x, &lo, &hi, dp));
         }
         close_group(parts);
     }
