@@ -1,5 +1,6 @@
 //! Prescribed rigid motion of wall groups: sinusoidal translation, a time table, a roll about a
-//! pivot, and the piston wavemaker.
+//! pivot, the piston wavemaker, and piston and flap wavemakers driven by wave components (a
+//! regular flap, irregular waves from a sea-state spectrum).
 //!
 //! A law gives, at any time `t`, a [`RigidPose`]: the rotation `R(t)` about a pivot `p`, the
 //! displacement `d(t)` and their rates. A wall particle built at `x0` with ghost vector `n0`
@@ -11,12 +12,16 @@
 //! whose first row says otherwise.
 
 mod pose;
+mod spectrum;
 mod table;
+mod wavemaker;
 mod waves;
 
 pub use pose::RigidPose;
+pub use spectrum::{Component, Spectrum, SIGMA_ABOVE, SIGMA_BELOW};
 pub use table::{MotionTable, TableError};
-pub use waves::{piston_height_to_stroke, wave_number, Piston, WaveError};
+pub use wavemaker::{Paddle, PaddleComponent, Wavemaker};
+pub use waves::{flap_height_to_stroke, piston_height_to_stroke, wave_number, Piston, WaveError};
 
 use std::f64::consts::TAU;
 
@@ -56,6 +61,9 @@ pub enum WallMotion {
     },
     /// A piston wavemaker (translation along its axis, [`Piston`]).
     Piston(Piston),
+    /// A piston or flap driven by a sum of wave components ([`Wavemaker`]): a regular flap, or
+    /// irregular waves from a spectrum.
+    Wavemaker(Wavemaker),
 }
 
 impl WallMotion {
@@ -100,6 +108,7 @@ impl WallMotion {
                 let (x, v) = p.displacement(t);
                 RigidPose::translation(p.axis.map(|a| a * x), p.axis.map(|a| a * v))
             }
+            WallMotion::Wavemaker(w) => w.pose(t),
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Linear wave theory for the piston wavemaker (docs/theory.md sections 12.5 and 12.6).
+//! Linear wave theory for the piston and flap wavemakers (docs/theory.md sections 12.5 and 12.6).
 
 use std::f64::consts::{PI, TAU};
 
@@ -22,6 +22,15 @@ pub enum WaveError {
         period: f64,
         /// The depth (m).
         depth: f64,
+    },
+    /// A spectrum whose scale is not a finite number (a peak period so short or long that
+    /// `f_p^4` overflows or vanishes).
+    #[error("a spectrum of significant height {hm0} m and peak period {tp} s has no finite scale: the sea state cannot be made")]
+    SpectrumNotFinite {
+        /// The significant height (m).
+        hm0: f64,
+        /// The peak period (s).
+        tp: f64,
     },
 }
 
@@ -58,6 +67,21 @@ pub fn wave_number(omega: f64, depth: f64, g: f64) -> Result<f64, WaveError> {
 /// `H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)`.
 pub fn piston_height_to_stroke(kd: f64) -> f64 {
     2.0 * ((2.0 * kd).cosh() - 1.0) / ((2.0 * kd).sinh() + 2.0 * kd)
+}
+
+/// The first-order transfer function of a flap wavemaker hinged at height `l` above the bottom
+/// (`0 <= l < d`), wave height over the stroke `S` at the still-water level (docs/theory.md
+/// section 12.6; Dean & Dalrymple 1991, section 6.3, for any paddle profile):
+/// `H / S = 4 sinh kd [k(d - l) sinh kd - cosh kd + cosh kl] / [k(d - l) (sinh 2kd + 2kd)]`.
+///
+/// It is the general `H / S = 4 k sinh kd I / (sinh 2kd + 2kd)` with `I` the integral over the
+/// depth of the paddle's profile (1 at the still-water level, 0 at the hinge and below) times
+/// `cosh k(d + z)`; `kd / 2` in shallow water for a flap hinged at the bottom, and in deep water
+/// `2 (1 - 1 / (k (d - l)))`, which tends to the piston's 2.
+pub fn flap_height_to_stroke(kd: f64, hinge_over_depth: f64) -> f64 {
+    let kl = kd * hinge_over_depth;
+    let arm = kd - kl;
+    4.0 * kd.sinh() * (arm * kd.sinh() - kd.cosh() + kl.cosh()) / (arm * ((2.0 * kd).sinh() + 2.0 * kd))
 }
 
 /// A piston wavemaker for regular waves of height `H` and period `T` in depth `d`.
@@ -144,16 +168,22 @@ impl Piston {
         let w = self.omega;
         let x = 0.5 * self.stroke * (w * t).sin() + self.second_order * (2.0 * w * t).sin();
         let dx = 0.5 * self.stroke * w * (w * t).cos() + self.second_order * 2.0 * w * (2.0 * w * t).cos();
-        if t <= 0.0 && self.ramp > 0.0 {
-            return (0.0, 0.0);
-        }
-        if t < self.ramp {
-            let r = 0.5 * (1.0 - (PI * t / self.ramp).cos());
-            let dr = 0.5 * PI / self.ramp * (PI * t / self.ramp).sin();
-            (r * x, r * dx + dr * x)
-        } else {
-            (x, dx)
-        }
+        ramped(t, self.ramp, x, dx)
+    }
+}
+
+/// A displacement `x` and its rate `dx` at `t` times the ramp `r(t) = (1 - cos(pi t / t_r)) / 2`
+/// for `t < t_r` (1 after; 0 before the start when there is a ramp), with the rate of the product.
+pub(super) fn ramped(t: f64, ramp: f64, x: f64, dx: f64) -> (f64, f64) {
+    if t <= 0.0 && ramp > 0.0 {
+        return (0.0, 0.0);
+    }
+    if t < ramp {
+        let r = 0.5 * (1.0 - (PI * t / ramp).cos());
+        let dr = 0.5 * PI / ramp * (PI * t / ramp).sin();
+        (r * x, r * dx + dr * x)
+    } else {
+        (x, dx)
     }
 }
 
@@ -189,6 +219,49 @@ mod tests {
         // Biesel tends to 2 in deep water and to kd in shallow water
         assert!((piston_height_to_stroke(20.0) - 2.0).abs() < 1e-12);
         assert!((piston_height_to_stroke(1e-3) / 1e-3 - 1.0).abs() < 1e-3);
+    }
+
+    /// `H / S = 4 k sinh kd I / (sinh 2kd + 2kd)` with `I` the profile's integral, here by
+    /// Simpson's rule: the closed form of [`flap_height_to_stroke`] against its definition.
+    fn flap_by_quadrature(kd: f64, l: f64) -> f64 {
+        // depth 1: the profile (z + 1 - l) / (1 - l) from the hinge at z = l - 1 up to z = 0
+        let (a, b, n) = (l - 1.0, 0.0, 20_000);
+        let h = (b - a) / n as f64;
+        let f = |z: f64| (z + 1.0 - l) / (1.0 - l) * (kd * (1.0 + z)).cosh();
+        let mut sum = f(a) + f(b);
+        for i in 1..n {
+            sum += if i % 2 == 1 { 4.0 } else { 2.0 } * f(a + i as f64 * h);
+        }
+        4.0 * kd * kd.sinh() * sum * h / 3.0 / ((2.0 * kd).sinh() + 2.0 * kd)
+    }
+
+    #[test]
+    fn flap_transfer_function_against_its_definition_and_limits() {
+        for kd in [0.1, 0.5, 0.9167, 1.5, 3.0, 6.0] {
+            for l in [0.0, 0.2, 0.5, 0.8] {
+                let closed = flap_height_to_stroke(kd, l);
+                let quad = flap_by_quadrature(kd, l);
+                assert!(
+                    (closed / quad - 1.0).abs() < 1e-10,
+                    "kd {kd}, l/d {l}: {closed} against {quad}"
+                );
+                // a flap moves less water than a piston of the same stroke at the surface
+                assert!(closed < piston_height_to_stroke(kd), "kd {kd}, l/d {l}");
+            }
+        }
+        // by hand for kd = 1, hinged at the bottom: 4 sinh 1 (sinh 1 - cosh 1 + 1) / (sinh 2 + 2)
+        // = 4 (1.1752012)(0.6321206) / 5.6268604 = 0.528088
+        assert!((flap_height_to_stroke(1.0, 0.0) - 0.528088).abs() < 1e-6);
+        // shallow water kd / 2 (bottom hinge); deep water 2 (1 - 1 / (k (d - l))), the leading
+        // terms in e^kd, which tends to the piston's 2
+        assert!((flap_height_to_stroke(1e-3, 0.0) / 5e-4 - 1.0).abs() < 1e-3);
+        for (kd, l) in [(20.0, 0.0), (40.0, 0.5), (30.0, 0.2)] {
+            let deep = 2.0 * (1.0 - 1.0 / (kd * (1.0 - l)));
+            assert!(
+                (flap_height_to_stroke(kd, l) - deep).abs() < 1e-6,
+                "kd {kd}, l/d {l}"
+            );
+        }
     }
 
     #[test]

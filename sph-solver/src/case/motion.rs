@@ -1,8 +1,8 @@
 //! Wall-group motion from the case file: validates a [`MotionSpec`] and turns it into the
 //! [`WallMotion`] law the solver evaluates.
 
-use super::{pad, CaseError, Checker, MotionSpec};
-use sph_boundary::motion::{MotionTable, Piston, WallMotion};
+use super::{pad, CaseError, Checker, MotionSpec, PaddleSpec, SpectrumSpec};
+use sph_boundary::motion::{MotionTable, Paddle, Piston, Spectrum, WallMotion, Wavemaker};
 use std::path::Path;
 
 /// What a motion law needs from the rest of the case.
@@ -11,8 +11,10 @@ pub(super) struct MotionContext<'a> {
     pub dim: usize,
     /// Gravity, padded.
     pub gravity: [f64; 3],
-    /// The fluid's height, the piston's default depth (m).
+    /// The fluid's height, the wavemakers' default depth (m).
     pub fluid_depth: f64,
+    /// The fluid's top, the still-water level a flap's hinge is measured from (m).
+    pub fluid_top: f64,
     /// Directory that relative table paths start from.
     pub base_dir: &'a Path,
 }
@@ -117,7 +119,125 @@ pub(super) fn build_motion(
             .map(WallMotion::Piston)
             .map_err(|e| ck.fail(field, e.to_string()))
         }
+        MotionSpec::Flap {
+            height,
+            period,
+            pivot,
+            depth,
+            ramp_periods,
+            direction,
+        } => {
+            let (direction, g, depth) = wavemaker_frame(ck, field, cx, direction, *ramp_periods, *depth)?;
+            let paddle = flap(ck, &format!("{field}.pivot"), pivot, depth, direction, cx)?;
+            Wavemaker::regular(paddle, *height, *period, depth, g, *ramp_periods)
+                .map(WallMotion::Wavemaker)
+                .map_err(|e| ck.fail(field, e.to_string()))
+        }
+        MotionSpec::Irregular {
+            spectrum,
+            paddle,
+            depth,
+            components,
+            f_min,
+            f_max,
+            seed,
+            ramp_periods,
+            direction,
+        } => {
+            let (direction, g, depth) = wavemaker_frame(ck, field, cx, direction, *ramp_periods, *depth)?;
+            let f = format!("{field}.spectrum");
+            let sea = match spectrum {
+                SpectrumSpec::Jonswap { hm0, tp, gamma } => Spectrum::jonswap(*hm0, *tp, *gamma),
+                SpectrumSpec::PiersonMoskowitz { hm0, tp } => Spectrum::pierson_moskowitz(*hm0, *tp),
+            }
+            .map_err(|e| ck.fail(&f, e.to_string()))?;
+            let fp = sea.peak_frequency();
+            let (lo, hi) = (f_min.unwrap_or(0.5 * fp), f_max.unwrap_or(3.0 * fp));
+            if *components == 0 {
+                return Err(ck.fail(
+                    &format!("{field}.components"),
+                    "needs at least one component".into(),
+                ));
+            }
+            for (name, v) in [("f_min", lo), ("f_max", hi)] {
+                ck.positive(&format!("{field}.{name}"), v)?;
+            }
+            if hi <= lo {
+                return Err(ck.fail(
+                    &format!("{field}.f_max"),
+                    format!("must exceed f_min ({hi} <= {lo} Hz)"),
+                ));
+            }
+            let waves = sea
+                .components(*components, lo, hi, *seed)
+                .map_err(|e| ck.fail(field, e.to_string()))?;
+            let paddle = match paddle {
+                PaddleSpec::Piston => Paddle::Piston { direction },
+                PaddleSpec::Flap { pivot } => {
+                    flap(ck, &format!("{field}.paddle.pivot"), pivot, depth, direction, cx)?
+                }
+            };
+            Wavemaker::new(paddle, &waves, depth, g, ramp_periods * sea.tp)
+                .map(WallMotion::Wavemaker)
+                .map_err(|e| ck.fail(field, e.to_string()))
+        }
     }
+}
+
+/// What every wavemaker law checks and resolves: its horizontal direction, a ramp of a finite
+/// number of periods `>= 0`, gravity pointing down (its size is returned) and a positive depth
+/// (by default the fluid's height).
+fn wavemaker_frame(
+    ck: &Checker<'_>,
+    field: &str,
+    cx: &MotionContext<'_>,
+    direction: &Option<Vec<f64>>,
+    ramp_periods: f64,
+    depth: Option<f64>,
+) -> Result<([f64; 3], f64, f64), CaseError> {
+    let direction = piston_direction(ck, field, cx.dim, direction)?;
+    if !(ramp_periods.is_finite() && ramp_periods >= 0.0) {
+        return Err(ck.fail(
+            &format!("{field}.ramp_periods"),
+            format!("must be a finite number >= 0 (got {ramp_periods})"),
+        ));
+    }
+    let g = -cx.gravity[cx.dim - 1];
+    if g <= 0.0 {
+        return Err(ck.fail(field, "a wavemaker needs gravity pointing down".into()));
+    }
+    let depth = depth.unwrap_or(cx.fluid_depth);
+    ck.positive(&format!("{field}.depth"), depth)?;
+    Ok((direction, g, depth))
+}
+
+/// A flap hinged at `pivot` (field `field`) in water `depth` deep (checked positive): the hinge
+/// at or above the bottom, the still-water level (the fluid's top) less `depth`, and below the
+/// still-water level.
+fn flap(
+    ck: &Checker<'_>,
+    field: &str,
+    pivot: &[f64],
+    depth: f64,
+    direction: [f64; 3],
+    cx: &MotionContext<'_>,
+) -> Result<Paddle, CaseError> {
+    let dim = cx.dim;
+    ck.vector(field, pivot, dim)?;
+    let bottom = cx.fluid_top - depth;
+    let hinge = pivot[dim - 1] - bottom;
+    let mut up = [0.0; 3];
+    up[dim - 1] = 1.0;
+    Paddle::flap(pad(pivot), hinge, depth, direction, up).map_err(|_| {
+        ck.fail(
+            field,
+            format!(
+                "the hinge must lie at or above the bottom ({bottom} m: the still-water level {} m less the depth {depth} m) and below the still-water level (got {} m)",
+                cx.fluid_top,
+                pivot[dim - 1]
+            ),
+        )
+    })
 }
 
 /// A roll's unit axis: in 2D the `z` axis (the roll turns in the x-z plane), in 3D the given
@@ -242,3 +362,7 @@ mod tests {
             .contains("does not exceed"));
     }
 }
+
+#[cfg(test)]
+#[path = "motion_tests.rs"]
+mod wavemaker_tests;

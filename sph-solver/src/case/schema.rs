@@ -707,10 +707,113 @@ pub enum MotionSpec {
         #[serde(default)]
         direction: Option<Vec<f64>>,
     },
+    /// A flap wavemaker for regular waves, turning about a horizontal hinge: its stroke at the
+    /// still-water level from its first-order transfer function (docs/theory.md section 12.6),
+    /// the angle `atan(X / (d - l))` with `l` the hinge's height above the bottom.
+    Flap {
+        /// Wave height `H` (m).
+        height: f64,
+        /// Wave period `T` (s).
+        period: f64,
+        /// A point of the hinge (m): at or above the bottom (the still-water level, the fluid's
+        /// top, less `depth`) and below the still-water level.
+        pivot: Vec<f64>,
+        /// Still-water depth `d` (m; default: the height of the fluid).
+        #[serde(default)]
+        depth: Option<f64>,
+        /// Periods over which the motion ramps up from rest (default 1).
+        #[serde(default = "default_ramp")]
+        ramp_periods: f64,
+        /// Horizontal direction the flap's top moves in for a positive stroke (default `+x`).
+        #[serde(default)]
+        direction: Option<Vec<f64>>,
+    },
+    /// Irregular waves from a sea-state spectrum (docs/theory.md section 12.9), made by a
+    /// piston or a flap: `components` waves on equal frequency bins over `[f_min, f_max]`,
+    /// random phases from `seed`, each component's stroke from the paddle's transfer function at
+    /// its own frequency.
+    Irregular {
+        /// The spectrum.
+        spectrum: SpectrumSpec,
+        /// The paddle (default `Piston`).
+        #[serde(default)]
+        paddle: PaddleSpec,
+        /// Still-water depth `d` (m; default: the height of the fluid).
+        #[serde(default)]
+        depth: Option<f64>,
+        /// Number of components (default 512: the record repeats after `components / (f_max -
+        /// f_min)`, 205 peak periods with the default band).
+        #[serde(default = "default_components")]
+        components: usize,
+        /// Lowest frequency (Hz; default half the peak frequency).
+        #[serde(default)]
+        f_min: Option<f64>,
+        /// Highest frequency (Hz; default three times the peak frequency).
+        #[serde(default)]
+        f_max: Option<f64>,
+        /// Seed of the phases (default 0): the same seed gives the same sea.
+        #[serde(default)]
+        seed: u64,
+        /// Peak periods over which the motion ramps up from rest (default 2).
+        #[serde(default = "default_irregular_ramp")]
+        ramp_periods: f64,
+        /// Horizontal direction of the stroke (default `+x`).
+        #[serde(default)]
+        direction: Option<Vec<f64>>,
+    },
 }
 
 fn default_ramp() -> f64 {
     1.0
+}
+
+fn default_components() -> usize {
+    512
+}
+
+fn default_irregular_ramp() -> f64 {
+    2.0
+}
+
+/// A sea-state spectrum (docs/theory.md section 12.9).
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum SpectrumSpec {
+    /// JONSWAP (Hasselmann et al. 1973), scaled to `m0 = (H_m0 / 4)^2`.
+    Jonswap {
+        /// Significant wave height `H_m0` (m).
+        hm0: f64,
+        /// Peak period `T_p` (s).
+        tp: f64,
+        /// Peak enhancement factor `gamma`, at least 1 (default 3.3).
+        #[serde(default = "default_gamma")]
+        gamma: f64,
+    },
+    /// Pierson-Moskowitz (1964): JONSWAP with `gamma = 1`.
+    PiersonMoskowitz {
+        /// Significant wave height `H_m0` (m).
+        hm0: f64,
+        /// Peak period `T_p` (s).
+        tp: f64,
+    },
+}
+
+fn default_gamma() -> f64 {
+    3.3
+}
+
+/// The paddle of an irregular wavemaker.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub enum PaddleSpec {
+    /// A piston (translation).
+    #[default]
+    Piston,
+    /// A flap turning about a horizontal hinge through `pivot` (as [`MotionSpec::Flap`]).
+    Flap {
+        /// A point of the hinge (m).
+        pivot: Vec<f64>,
+    },
 }
 
 /// A circle (2D) or a cylinder (3D) of wall particles in concentric rings around its axis

@@ -1,0 +1,211 @@
+//! Wavemakers driven by a sum of wave components: a flap for regular waves, and a piston or a
+//! flap for irregular waves from a spectrum (docs/theory.md sections 12.6 and 12.9).
+//!
+//! Each component of elevation `a_i cos(omega_i t + phi_i)` at the paddle asks, by the paddle's
+//! first-order transfer function `m1` ([`piston_height_to_stroke`] or [`flap_height_to_stroke`])
+//! at its own `k_i d`, for the paddle displacement at the still-water level
+//! `X_i = (a_i / m1(k_i d)) sin(omega_i t + phi_i)`; the paddle moves with their sum
+//! `X(t) = sum X_i`, times the ramp `r(t) = (1 - cos(pi t / t_r)) / 2` for `t < t_r`. A piston
+//! translates by `X` along its direction; a flap turns about its hinge, at height `l` above the
+//! bottom and `d - l` below the still-water level, by `theta = atan(X / (d - l))`, so that its
+//! face at the still-water level lies `X` from where it was built.
+
+use super::spectrum::Component;
+use super::waves::{flap_height_to_stroke, piston_height_to_stroke, ramped, wave_number, WaveError};
+use super::RigidPose;
+use std::f64::consts::TAU;
+
+/// How the paddle moves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Paddle {
+    /// A piston: translation along the unit horizontal `direction`.
+    Piston {
+        /// Unit direction of the stroke.
+        direction: [f64; 3],
+    },
+    /// A flap hinged at `pivot`, `arm = d - l` below the still-water level, turning about
+    /// `axis = up x direction` so that a positive `X` moves its top along `direction`.
+    Flap {
+        /// A point of the hinge (m).
+        pivot: [f64; 3],
+        /// Unit rotation axis.
+        axis: [f64; 3],
+        /// Distance `d - l` from the hinge up to the still-water level (m).
+        arm: f64,
+        /// Height `l` of the hinge above the bottom over the depth `d`.
+        hinge_over_depth: f64,
+    },
+}
+
+impl Paddle {
+    /// A flap hinged at `pivot`, `hinge_height` above the bottom in water `depth` deep, whose
+    /// top moves along the unit horizontal `direction`; `up` is the unit vertical.
+    pub fn flap(
+        pivot: [f64; 3],
+        hinge_height: f64,
+        depth: f64,
+        direction: [f64; 3],
+        up: [f64; 3],
+    ) -> Result<Self, WaveError> {
+        if !(depth.is_finite() && depth > 0.0) {
+            return Err(WaveError::NotPositive {
+                name: "depth",
+                value: depth,
+            });
+        }
+        if !(hinge_height.is_finite() && (0.0..depth).contains(&hinge_height)) {
+            return Err(WaveError::NotPositive {
+                name: "flap arm (the depth less the hinge's height above the bottom, which must be >= 0)",
+                value: depth - hinge_height,
+            });
+        }
+        let axis = [
+            up[1] * direction[2] - up[2] * direction[1],
+            up[2] * direction[0] - up[0] * direction[2],
+            up[0] * direction[1] - up[1] * direction[0],
+        ];
+        Ok(Paddle::Flap {
+            pivot,
+            axis,
+            arm: depth - hinge_height,
+            hinge_over_depth: hinge_height / depth,
+        })
+    }
+
+    /// The first-order transfer function `H / S` at `kd`.
+    pub fn height_to_stroke(&self, kd: f64) -> f64 {
+        match self {
+            Paddle::Piston { .. } => piston_height_to_stroke(kd),
+            Paddle::Flap { hinge_over_depth, .. } => flap_height_to_stroke(kd, *hinge_over_depth),
+        }
+    }
+}
+
+/// One component of the paddle's motion at the still-water level: `X_i sin(omega_i t + phi_i)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PaddleComponent {
+    /// Angular frequency `omega_i` (rad/s).
+    pub omega: f64,
+    /// Displacement amplitude `X_i` at the still-water level (m).
+    pub amplitude: f64,
+    /// Phase `phi_i` (rad).
+    pub phase: f64,
+}
+
+/// A paddle and the components it makes (see the module documentation).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Wavemaker {
+    /// The paddle.
+    pub paddle: Paddle,
+    /// Its components.
+    pub components: Vec<PaddleComponent>,
+    /// Ramp duration `t_r` (s; 0 for none).
+    pub ramp: f64,
+}
+
+impl Wavemaker {
+    /// The paddle for the wave components `waves` (elevation amplitudes and phases at the
+    /// paddle) in water `depth` deep under gravity `g`, ramped over `ramp` seconds.
+    pub fn new(
+        paddle: Paddle,
+        waves: &[Component],
+        depth: f64,
+        g: f64,
+        ramp: f64,
+    ) -> Result<Self, WaveError> {
+        if !(ramp.is_finite() && ramp >= 0.0) {
+            return Err(WaveError::NotPositive {
+                name: "ramp",
+                value: ramp,
+            });
+        }
+        let components = waves
+            .iter()
+            .map(|c| {
+                let omega = TAU * c.frequency;
+                let k = wave_number(omega, depth, g)?;
+                let m1 = paddle.height_to_stroke(k * depth);
+                let amplitude = c.amplitude / m1;
+                if !(k.is_finite() && amplitude.is_finite()) {
+                    return Err(WaveError::NotFinite {
+                        period: 1.0 / c.frequency,
+                        depth,
+                    });
+                }
+                Ok(PaddleComponent {
+                    omega,
+                    amplitude,
+                    phase: c.phase,
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            paddle,
+            components,
+            ramp,
+        })
+    }
+
+    /// A flap for regular waves of `height` and `period`, ramped over `ramp_periods` periods:
+    /// one component of amplitude `H/2` and phase `0` (the flap's face then moves as
+    /// `(S/2) sin(omega t)`, as a piston's does).
+    pub fn regular(
+        paddle: Paddle,
+        height: f64,
+        period: f64,
+        depth: f64,
+        g: f64,
+        ramp_periods: f64,
+    ) -> Result<Self, WaveError> {
+        for (name, v) in [("height", height), ("period", period), ("gravity", g)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(WaveError::NotPositive { name, value: v });
+            }
+        }
+        if !(ramp_periods.is_finite() && ramp_periods >= 0.0) {
+            return Err(WaveError::NotPositive {
+                name: "ramp",
+                value: ramp_periods,
+            });
+        }
+        let wave = Component {
+            frequency: 1.0 / period,
+            amplitude: 0.5 * height,
+            phase: 0.0,
+        };
+        Self::new(paddle, &[wave], depth, g, ramp_periods * period)
+    }
+
+    /// The paddle's displacement `X` at the still-water level and its rate at `t`, ramped.
+    pub fn displacement(&self, t: f64) -> (f64, f64) {
+        if t <= 0.0 && self.ramp > 0.0 {
+            return (0.0, 0.0);
+        }
+        let (mut x, mut dx) = (0.0, 0.0);
+        for c in &self.components {
+            let arg = c.omega * t + c.phase;
+            x += c.amplitude * arg.sin();
+            dx += c.amplitude * c.omega * arg.cos();
+        }
+        ramped(t, self.ramp, x, dx)
+    }
+
+    /// The paddle's pose at `t`.
+    pub fn pose(&self, t: f64) -> RigidPose {
+        let (x, v) = self.displacement(t);
+        match self.paddle {
+            Paddle::Piston { direction } => {
+                RigidPose::translation(direction.map(|a| a * x), direction.map(|a| a * v))
+            }
+            Paddle::Flap { pivot, axis, arm, .. } => {
+                let theta = (x / arm).atan();
+                let rate = arm * v / (arm * arm + x * x);
+                RigidPose::rotation(pivot, axis, theta, rate)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+#[path = "wavemaker_tests.rs"]
+mod tests;
