@@ -208,3 +208,55 @@ fn run_writes_the_probe_csv() {
     assert!((p0 - 981.0).abs() < 0.01 * 981.0, "p(0) = {p0}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn waves_spectrum_gives_a_gauge_its_sea_state() {
+    // a sine of amplitude 0.02 m and period 1.25 s sampled every 0.01 s for 100 s: H_m0 =
+    // 2 sqrt(2) 0.02 = 0.05657 m, T_p = T_m01 = 1.25 s (sph-studies' gauge_spectrum tests)
+    let dir = std::env::temp_dir().join(format!("sph-waves-spectrum-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("probes.csv");
+    let mut text = String::from("time,eta_4\n");
+    for i in 0..10_000 {
+        let t = i as f64 * 0.01;
+        text += &format!("{t},{}\n", 0.02 * (std::f64::consts::TAU * t / 1.25).sin());
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out_csv = dir.join("spectrum.csv");
+    let run = |extra: &[&str]| {
+        let mut c = sph();
+        c.args([
+            "waves",
+            csv.to_str().unwrap(),
+            "--spectrum",
+            "eta_4",
+            "--from",
+            "0",
+            "--segment",
+            "2000",
+        ]);
+        c.args(extra).output().unwrap()
+    };
+    let out = run(&["--out", out_csv.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let value = |key: &str| -> f64 {
+        let at = text.find(key).unwrap_or_else(|| panic!("no `{key}` in\n{text}")) + key.len();
+        text[at..].split_whitespace().next().unwrap().parse().unwrap()
+    };
+    assert!((value("H_m0 = ") / 0.05657 - 1.0).abs() < 0.01, "{text}");
+    assert!((value("T_p = ") / 1.25 - 1.0).abs() < 0.01, "{text}");
+    assert!((value("T_m01 = ") / 1.25 - 1.0).abs() < 0.01, "{text}");
+    assert!(std::fs::read_to_string(&out_csv).unwrap().starts_with("f,S\n"));
+    // the spectrum file is never overwritten; a missing gauge is named
+    let again = run(&["--out", out_csv.to_str().unwrap()]);
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("cannot create"));
+    let mut c = sph();
+    let missing = c
+        .args(["waves", csv.to_str().unwrap(), "--spectrum", "eta_9"])
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("no column `eta_9`"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -8,7 +8,9 @@
 //!   scenes' measurements are shared with the physics tests in `tests/`, and
 //!   [`validate::wave_windows`] is the wave flume's window-by-window analysis of `sph waves`;
 //! - [`tradeoff`]: the speed/accuracy trade study and `docs/tradeoff.md`;
-//! - [`study`]: still water under every density diffusion scheme and `docs/still-water.md`.
+//! - [`study`]: still water under every density diffusion scheme and `docs/still-water.md`;
+//! - [`gauge_spectrum`]: a gauge's wave spectrum (Welch) and its `H_m0`, `T_p` and `T_m01`, for
+//!   `sph waves --spectrum`.
 //!
 //! They check cases and schedule samples with `sph-run` and draw with `sph-plot`.
 //!
@@ -32,6 +34,7 @@
 
 pub use sph_solver;
 
+pub mod gauge_spectrum;
 pub mod study;
 pub mod tradeoff;
 pub mod validate;
