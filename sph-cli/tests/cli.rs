@@ -248,6 +248,26 @@ fn waves_spectrum_gives_a_gauge_its_sea_state() {
     assert!((value("T_p = ") / 1.25 - 1.0).abs() < 0.01, "{text}");
     assert!((value("T_m01 = ") / 1.25 - 1.0).abs() < 0.01, "{text}");
     assert!(std::fs::read_to_string(&out_csv).unwrap().starts_with("f,S\n"));
+    // against a target: its figures, and its column in the spectrum file
+    let with_target = dir.join("with-target.csv");
+    let out = run(&[
+        "--target",
+        "Jonswap(hm0: 0.05657, tp: 1.25)",
+        "--out",
+        with_target.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("target H_m0 = 0.05657 m, T_p = 1.2500 s: measured"),
+        "{text}"
+    );
+    assert!(text.contains("energy over 0.8-1.5 f_p"), "{text}");
+    assert!(std::fs::read_to_string(&with_target)
+        .unwrap()
+        .starts_with("f,S,S_target\n"));
+    let bad = run(&["--target", "Jonswap(hm0: 0.1)"]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--target"));
     // the spectrum file is never overwritten; a missing gauge is named
     let again = run(&["--out", out_csv.to_str().unwrap()]);
     assert!(!again.status.success());

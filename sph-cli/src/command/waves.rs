@@ -2,7 +2,9 @@
 //! `--spectrum GAUGE`, one gauge's wave spectrum and its sea state.
 
 use super::fail;
+use sph_boundary::motion::Spectrum;
 use sph_plot::series_csv::SeriesTable;
+use sph_solver::case::SpectrumSpec;
 use sph_studies::gauge_spectrum::{gauge_record, welch};
 use sph_studies::validate::wave_windows::{render, wave_windows};
 use std::fmt::Write as _;
@@ -40,6 +42,11 @@ pub struct WavesArgs {
     /// With --spectrum: write the spectrum (f, S) to this CSV file, which must not exist.
     #[arg(long, value_name = "CSV")]
     out: Option<PathBuf>,
+    /// With --spectrum: the target spectrum as a case file writes it, e.g.
+    /// "Jonswap(hm0: 0.1, tp: 1.2)": its H_m0 and T_p against the measured ones, the energy over
+    /// 0.8-1.5 f_p against its own, and a column S_target in --out.
+    #[arg(long, value_name = "SPECTRUM")]
+    target: Option<String>,
 }
 
 /// Prints the markdown tables of the windows.
@@ -95,10 +102,53 @@ fn spectrum(table: &SeriesTable, gauge: &str, args: &WavesArgs) -> Result<String
             let _ = writeln!(text, "over {} - {f_max:.4} Hz: no energy", args.f_min);
         }
     }
+    let target = match &args.target {
+        Some(t) => Some(target_spectrum(t)?),
+        None => None,
+    };
+    if let Some(sea) = &target {
+        let fp = sea.peak_frequency();
+        let (lo, hi) = (0.8 * fp, 1.5 * fp);
+        let got = s.sea_state(args.f_min, f_max);
+        let _ = writeln!(
+            text,
+            "target H_m0 = {:.5} m, T_p = {:.4} s{}",
+            sea.hm0,
+            sea.tp,
+            got.map_or(String::new(), |g| format!(
+                ": measured {:+.1} % and {:+.1} %",
+                100.0 * (g.hm0 / sea.hm0 - 1.0),
+                100.0 * (g.tp / sea.tp - 1.0)
+            ))
+        );
+        // the target's energy over the band by the midpoint rule on a fine grid
+        let n = 10_000;
+        let band: f64 = (0..n)
+            .map(|i| sea.density(lo + (i as f64 + 0.5) * (hi - lo) / n as f64) * (hi - lo) / n as f64)
+            .sum();
+        let _ = writeln!(
+            text,
+            "energy over 0.8-1.5 f_p: measured {:.4e} m^2, target {band:.4e} m^2 ({:+.1} %)",
+            s.moment(0, lo, hi),
+            100.0 * (s.moment(0, lo, hi) / band - 1.0)
+        );
+    }
     if let Some(out) = &args.out {
-        let mut csv = String::from("f,S\n");
+        let mut csv = String::from(if target.is_some() {
+            "f,S,S_target\n"
+        } else {
+            "f,S\n"
+        });
         for (j, d) in s.density.iter().enumerate() {
-            let _ = writeln!(csv, "{},{d:e}", s.frequency(j));
+            let f = s.frequency(j);
+            match &target {
+                Some(sea) => {
+                    let _ = writeln!(csv, "{f},{d:e},{:e}", sea.density(f));
+                }
+                None => {
+                    let _ = writeln!(csv, "{f},{d:e}");
+                }
+            }
         }
         write_new(out, &csv)?;
         let _ = writeln!(text, "spectrum written to {}", out.display());
@@ -116,4 +166,15 @@ fn write_new(path: &std::path::Path, text: &str) -> Result<(), String> {
         .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     f.write_all(text.as_bytes())
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+/// The target spectrum of `--target`, read as a case file's `spectrum`.
+fn target_spectrum(text: &str) -> Result<Spectrum, String> {
+    let spec: SpectrumSpec = ron::from_str(text)
+        .map_err(|e| format!("--target `{text}`: not a spectrum as a case file writes it ({e})"))?;
+    match spec {
+        SpectrumSpec::Jonswap { hm0, tp, gamma } => Spectrum::jonswap(hm0, tp, gamma),
+        SpectrumSpec::PiersonMoskowitz { hm0, tp } => Spectrum::pierson_moskowitz(hm0, tp),
+    }
+    .map_err(|e| format!("--target: {e}"))
 }
