@@ -280,3 +280,53 @@ fn waves_spectrum_gives_a_gauge_its_sea_state() {
     assert!(String::from_utf8_lossy(&missing.stderr).contains("no column `eta_9`"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn waves_split_separates_a_reflected_wave() {
+    // a 1 Hz wave of amplitude 0.02 m in water 1 m deep travelling to +x and its reflection of
+    // 0.01 m, at gauges 0.3 m apart (k = 4.0269 1/m: k dx = 1.21), sampled every 0.01 s for 80 s,
+    // with the probes' scatter of the sampling times (up to 2e-4 s): K_r = 0.5
+    let dir = std::env::temp_dir().join(format!("sph-waves-split-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("probes.csv");
+    let (w, k) = (std::f64::consts::TAU, 4.026863);
+    let mut text = String::from("time,eta_1.0,eta_1.3\n");
+    for i in 0..8000 {
+        let t = i as f64 * 0.01 + 2e-4 * ((i * 7919) % 10) as f64 / 10.0;
+        let eta = |x: f64| 0.02 * (w * t - k * x).cos() + 0.01 * (w * t + k * x + 0.7).cos();
+        text += &format!("{t},{},{}\n", eta(1.0), eta(1.3));
+    }
+    std::fs::write(&csv, text).unwrap();
+    let out = sph()
+        .args([
+            "waves",
+            csv.to_str().unwrap(),
+            "--split",
+            "eta_1.0,eta_1.3",
+            "--depth",
+            "1.0",
+        ])
+        .args([
+            "--from",
+            "0",
+            "--segment",
+            "1000",
+            "--f-min",
+            "0.9",
+            "--f-max",
+            "1.1",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let at = text.find("K_r = ").unwrap() + 6;
+    let kr: f64 = text[at..].split_whitespace().next().unwrap().parse().unwrap();
+    assert!((kr - 0.5).abs() < 0.02, "{text}");
+    let no_depth = sph()
+        .args(["waves", csv.to_str().unwrap(), "--split", "eta_1.0,eta_1.3"])
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&no_depth.stderr).contains("--depth"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

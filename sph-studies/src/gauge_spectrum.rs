@@ -68,8 +68,7 @@ pub fn welch(samples: &[f64], dt: f64, segment: usize) -> Result<GaugeSpectrum, 
         return Err(format!("sample {i} is not a finite number ({})", samples[i]));
     }
     let n = segment;
-    let window: Vec<f64> = (0..n).map(|i| (PI * i as f64 / n as f64).sin().powi(2)).collect();
-    let power: f64 = window.iter().map(|w| w * w).sum();
+    let (window, power) = hann(n);
     let half = n / 2;
     let mut density = vec![0.0; half + 1];
     let step = n / 2;
@@ -104,9 +103,16 @@ pub fn welch(samples: &[f64], dt: f64, segment: usize) -> Result<GaugeSpectrum, 
     })
 }
 
+/// The Hann window `w_i = sin^2(pi i / n)` of `n` samples and its power `sum w_i^2`.
+pub(crate) fn hann(n: usize) -> (Vec<f64>, f64) {
+    let window: Vec<f64> = (0..n).map(|i| (PI * i as f64 / n as f64).sin().powi(2)).collect();
+    let power = window.iter().map(|w| w * w).sum();
+    (window, power)
+}
+
 /// `sum_i x_i e^(-2 pi i j i / n)`, the twiddle turned by one rotation per sample (its round-off
 /// grows as `n eps`, below `1e-11` for the largest segment).
-fn dft_bin(x: &[f64], j: usize) -> (f64, f64) {
+pub(crate) fn dft_bin(x: &[f64], j: usize) -> (f64, f64) {
     let n = x.len();
     let theta = -TAU * j as f64 / n as f64;
     let (s1, c1) = theta.sin_cos();
@@ -179,9 +185,11 @@ impl GaugeSpectrum {
     }
 }
 
-/// The samples of column `gauge` of `table` with `from <= time <= to`, and their interval:
-/// refused when the column is missing, holds an empty field in the window, or the times are not
-/// evenly spaced (to 1e-6 of the interval; the probes write them so).
+/// The record of column `gauge` of `table` over `from <= time <= to` on an even grid, and its
+/// interval. The probes sample at the time step nearest each interval, so their times scatter
+/// by up to a step about the grid: the record is interpolated linearly onto
+/// `t_0 + i dt`, `dt` the mean interval. Refused when the column is missing, holds an empty
+/// field in the window, or two samples lie more than `1.5 dt` apart (a gap, not a scatter).
 pub fn gauge_record(table: &SeriesTable, gauge: &str, from: f64, to: f64) -> Result<(Vec<f64>, f64), String> {
     let times = table.column("time").ok_or("the file has no `time` column")?;
     let values = table
@@ -198,17 +206,32 @@ pub fn gauge_record(table: &SeriesTable, gauge: &str, from: f64, to: f64) -> Res
             "fewer than two samples of `{gauge}` between {from} and {to} s"
         ));
     }
-    let dt = (picked[picked.len() - 1].0 - picked[0].0) / (picked.len() - 1) as f64;
+    if let Some((t, _)) = picked.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(format!("`{gauge}` has no finite value at {t} s"));
+    }
+    let (t0, t1) = (picked[0].0, picked[picked.len() - 1].0);
+    let dt = (t1 - t0) / (picked.len() - 1) as f64;
     if let Some(w) = picked
         .windows(2)
-        .find(|w| ((w[1].0 - w[0].0) - dt).abs() > 1e-6 * dt)
+        .find(|w| !(w[1].0 - w[0].0 > 0.0 && w[1].0 - w[0].0 <= 1.5 * dt))
     {
         return Err(format!(
             "the samples are not evenly spaced: {} s then {} s (the mean interval is {dt} s)",
             w[0].0, w[1].0
         ));
     }
-    Ok((picked.into_iter().map(|p| p.1).collect(), dt))
+    let mut out = Vec::with_capacity(picked.len());
+    let mut k = 0;
+    for i in 0..picked.len() {
+        let t = t0 + i as f64 * dt;
+        while k + 2 < picked.len() && picked[k + 1].0 < t {
+            k += 1;
+        }
+        let ((ta, va), (tb, vb)) = (picked[k], picked[k + 1]);
+        let w = ((t - ta) / (tb - ta)).clamp(0.0, 1.0);
+        out.push(va + w * (vb - va));
+    }
+    Ok((out, dt))
 }
 
 #[cfg(test)]

@@ -35,6 +35,7 @@
 pub use sph_solver;
 
 pub mod gauge_spectrum;
+pub mod split_spectrum;
 pub mod study;
 pub mod tradeoff;
 pub mod validate;

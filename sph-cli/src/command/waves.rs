@@ -6,6 +6,7 @@ use sph_boundary::motion::Spectrum;
 use sph_plot::series_csv::SeriesTable;
 use sph_solver::case::SpectrumSpec;
 use sph_studies::gauge_spectrum::{gauge_record, welch};
+use sph_studies::split_spectrum::split_spectra;
 use sph_studies::validate::wave_windows::{render, wave_windows};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -47,6 +48,18 @@ pub struct WavesArgs {
     /// 0.8-1.5 f_p against its own, and a column S_target in --out.
     #[arg(long, value_name = "SPECTRUM")]
     target: Option<String>,
+    /// Instead of the windows: the incident and reflected spectra from these gauges (e.g.
+    /// eta_1.0,eta_1.5,eta_2.0; each at the position its name gives after `eta_`), by Mansard
+    /// & Funke's least squares per frequency (docs/theory.md section 12.8). Needs --depth; takes
+    /// --from, --to, --segment, --f-min, --f-max and --out as --spectrum does.
+    #[arg(long, value_name = "GAUGES", value_delimiter = ',')]
+    split: Vec<String>,
+    /// With --split: the still-water depth (m).
+    #[arg(long)]
+    depth: Option<f64>,
+    /// With --split: gravity (m/s^2), for the dispersion relation.
+    #[arg(long, default_value_t = 9.81)]
+    gravity: f64,
 }
 
 /// Prints the markdown tables of the windows.
@@ -55,6 +68,15 @@ pub fn waves(args: WavesArgs) -> ExitCode {
         Ok(t) => t,
         Err(e) => return fail(&e.to_string()),
     };
+    if !args.split.is_empty() {
+        return match split(&table, &args) {
+            Ok(text) => {
+                print!("{text}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => fail(&format!("{}: {e}", args.csv.display())),
+        };
+    }
     if let Some(gauge) = &args.spectrum {
         return match spectrum(&table, gauge, &args) {
             Ok(text) => {
@@ -177,4 +199,56 @@ fn target_spectrum(text: &str) -> Result<Spectrum, String> {
         SpectrumSpec::PiersonMoskowitz { hm0, tp } => Spectrum::pierson_moskowitz(hm0, tp),
     }
     .map_err(|e| format!("--target: {e}"))
+}
+
+/// The incident and reflected spectra of the `--split` gauges, as printed; `--out` gets
+/// `f, S_I, S_R` for the bins the gauges resolve.
+fn split(table: &SeriesTable, args: &WavesArgs) -> Result<String, String> {
+    let depth = args
+        .depth
+        .ok_or("--split needs --depth, the still-water depth (m)")?;
+    let to = args.to.unwrap_or(f64::INFINITY);
+    let mut records = Vec::new();
+    let mut xs = Vec::new();
+    let mut dt = 0.0;
+    for gauge in &args.split {
+        let x: f64 = gauge
+            .strip_prefix("eta_")
+            .and_then(|p| p.parse().ok())
+            .ok_or_else(|| format!("--split: `{gauge}` does not give its position as eta_X"))?;
+        let (r, d) = gauge_record(table, gauge, args.from, to)?;
+        records.push(r);
+        xs.push(x);
+        dt = d;
+    }
+    let refs: Vec<&[f64]> = records.iter().map(|r| r.as_slice()).collect();
+    let s = split_spectra(&refs, &xs, dt, args.segment, depth, args.gravity)?;
+    let f_max = args.f_max.unwrap_or(0.5 / dt);
+    let (mi, mr, kr) = s.moments(args.f_min, f_max);
+    let mut text = format!(
+        "gauges at {xs:?} m, {} segments of {} ({:.4} Hz apart), depth {depth} m\n",
+        s.segments, args.segment, s.df
+    );
+    let _ = writeln!(
+        text,
+        "over {} - {f_max:.4} Hz (the resolved bins): incident H_m0 = {:.5} m, reflected H_m0 = {:.5} m, K_r = {kr:.3}",
+        args.f_min,
+        4.0 * mi.sqrt(),
+        4.0 * mr.sqrt()
+    );
+    if let Some(out) = &args.out {
+        let mut csv = String::from("f,S_I,S_R\n");
+        for j in (0..s.incident.len()).filter(|&j| s.resolved[j]) {
+            let _ = writeln!(
+                csv,
+                "{},{:e},{:e}",
+                j as f64 * s.df,
+                s.incident[j],
+                s.reflected[j]
+            );
+        }
+        write_new(out, &csv)?;
+        let _ = writeln!(text, "spectra written to {}", out.display());
+    }
+    Ok(text)
 }
