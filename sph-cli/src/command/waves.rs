@@ -105,7 +105,7 @@ fn spectrum(table: &SeriesTable, gauge: &str, args: &WavesArgs) -> Result<String
     let nyquist = 0.5 / dt;
     let f_max = args.f_max.unwrap_or(nyquist);
     let mut text = format!(
-        "{gauge}: {} samples every {dt} s from {} s, {} segments of {} ({:.4} Hz apart)\n",
+        "{gauge}: {} samples every {dt:.6} s from {} s, Welch segments: {} of {} samples ({:.4} Hz apart)\n",
         x.len(),
         args.from,
         s.segments,
@@ -226,7 +226,7 @@ fn split(table: &SeriesTable, args: &WavesArgs) -> Result<String, String> {
     let f_max = args.f_max.unwrap_or(0.5 / dt);
     let (mi, mr, kr) = s.moments(args.f_min, f_max);
     let mut text = format!(
-        "gauges at {xs:?} m, {} segments of {} ({:.4} Hz apart), depth {depth} m\n",
+        "gauges at {xs:?} m, Welch segments: {} of {} samples ({:.4} Hz apart), depth {depth} m\n",
         s.segments, args.segment, s.df
     );
     let _ = writeln!(
