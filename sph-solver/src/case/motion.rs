@@ -95,18 +95,7 @@ pub(super) fn build_motion(
             second_order,
             direction,
         } => {
-            let direction = piston_direction(ck, field, dim, direction)?;
-            if !(ramp_periods.is_finite() && *ramp_periods >= 0.0) {
-                return Err(ck.fail(
-                    &format!("{field}.ramp_periods"),
-                    format!("must be a finite number >= 0 (got {ramp_periods})"),
-                ));
-            }
-            let g = -cx.gravity[dim - 1];
-            if g <= 0.0 {
-                return Err(ck.fail(field, "a piston wavemaker needs gravity pointing down".into()));
-            }
-            let depth = depth.unwrap_or(cx.fluid_depth);
+            let (direction, g, depth) = wavemaker_frame(ck, field, cx, direction, *ramp_periods, *depth)?;
             Piston::first_order(
                 *height,
                 *period,
