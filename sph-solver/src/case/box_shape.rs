@@ -186,31 +186,9 @@ impl BoxShape {
         let gap = (radius - d).max(0.5 * dp);
         let mut faces = vec![(gap, e.map(|c| 2.0 * gap * c))];
         for a in (0..self.dim).filter(|a| !plane.contains(a)) {
-            if lo[a].is_finite() {
-                let mut down = [0.0; 3];
-                down[a] = -2.0 * (x[a] - lo[a]);
-                faces.push((x[a] - lo[a], down));
-            }
-            if hi[a].is_finite() {
-                let mut up = [0.0; 3];
-                up[a] = 2.0 * (hi[a] - x[a]);
-                faces.push((hi[a] - x[a], up));
-            }
+            normals::push_axis_faces(x, lo, hi, a, &mut faces);
         }
-        let best = faces.iter().map(|f| f.0).fold(f64::INFINITY, f64::min);
-        let tie = 1e-6 * dp;
-        let mut nearest = [0.0; 3];
-        for (dist, n) in &faces {
-            if (dist - best).abs() <= tie {
-                for c in 0..3 {
-                    nearest[c] += n[c];
-                }
-            }
-        }
-        faces.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let mut out = vec![nearest];
-        out.extend(faces.into_iter().map(|f| f.1));
-        out
+        normals::nearest_then_all(faces, dp)
     }
 }
 

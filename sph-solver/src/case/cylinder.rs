@@ -326,22 +326,7 @@ impl CylinderShape {
             faces.push((x[a] - lo, scaled(axial_unit(a), -2.0 * (x[a] - lo))));
             faces.push((hi - x[a], scaled(axial_unit(a), 2.0 * (hi - x[a]))));
         }
-        let Some(best) = faces.iter().map(|f| f.0).min_by(f64::total_cmp) else {
-            return Vec::new();
-        };
-        let tie = 1e-6 * dp;
-        let mut nearest = [0.0; 3];
-        for (dist, n) in &faces {
-            if (dist - best).abs() <= tie {
-                for d in 0..3 {
-                    nearest[d] += n[d];
-                }
-            }
-        }
-        faces.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let mut out = vec![nearest];
-        out.extend(faces.into_iter().map(|f| f.1));
-        out
+        super::normals::nearest_then_all(faces, dp)
     }
 }
 

@@ -76,20 +76,54 @@ pub fn tank_candidates(x: &[f64; 3], lo: &[f64], hi: &[f64], dim: usize) -> Vec<
 pub fn box_candidates(x: &[f64; 3], lo: &[f64], hi: &[f64], dim: usize, dp: f64) -> Vec<[f64; 3]> {
     let mut faces: Vec<(f64, [f64; 3])> = Vec::new();
     for d in 0..dim {
-        // an infinite extent (a box spanning a periodic axis) has no face along that axis
-        if lo[d].is_finite() {
-            let mut down = [0.0; 3];
-            down[d] = -2.0 * (x[d] - lo[d]);
-            faces.push((x[d] - lo[d], down));
-        }
-        if hi[d].is_finite() {
-            let mut up = [0.0; 3];
-            up[d] = 2.0 * (hi[d] - x[d]);
-            faces.push((hi[d] - x[d], up));
-        }
+        push_axis_faces(x, lo, hi, d, &mut faces);
     }
     faces.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut out = vec![box_normal(x, lo, hi, dim, dp)];
+    out.extend(faces.into_iter().map(|f| f.1));
+    out
+}
+
+/// The two flat faces of a box across axis `d` as `(distance, mirror vector)` of the particle at
+/// `x`: `-2 (x_d - lo_d)` and `2 (hi_d - x_d)` along the axis. An infinite `lo[d]` or `hi[d]`
+/// (a box spanning a periodic axis) has no face there.
+pub(super) fn push_axis_faces(
+    x: &[f64; 3],
+    lo: &[f64],
+    hi: &[f64],
+    d: usize,
+    faces: &mut Vec<(f64, [f64; 3])>,
+) {
+    if lo[d].is_finite() {
+        let mut down = [0.0; 3];
+        down[d] = -2.0 * (x[d] - lo[d]);
+        faces.push((x[d] - lo[d], down));
+    }
+    if hi[d].is_finite() {
+        let mut up = [0.0; 3];
+        up[d] = 2.0 * (hi[d] - x[d]);
+        faces.push((hi[d] - x[d], up));
+    }
+}
+
+/// Candidate normals from a particle's faces `(distance, mirror vector)`, best first: the nearest
+/// face's mirror (the sum of the tied faces' mirrors, to `1e-6 dp`: the mirror through the edge
+/// or corner where they meet), then every face's by increasing distance; empty without faces.
+pub(super) fn nearest_then_all(mut faces: Vec<(f64, [f64; 3])>, dp: f64) -> Vec<[f64; 3]> {
+    let Some(best) = faces.iter().map(|f| f.0).min_by(f64::total_cmp) else {
+        return Vec::new();
+    };
+    let tie = 1e-6 * dp;
+    let mut nearest = [0.0; 3];
+    for (dist, n) in &faces {
+        if (dist - best).abs() <= tie {
+            for c in 0..3 {
+                nearest[c] += n[c];
+            }
+        }
+    }
+    faces.sort_by(|p, q| p.0.total_cmp(&q.0));
+    let mut out = vec![nearest];
     out.extend(faces.into_iter().map(|f| f.1));
     out
 }
