@@ -1,5 +1,5 @@
 //! Incident and reflected wave spectra from an array of gauges (Mansard & Funke 1980), bin by
-//! bin of Welch's segments ([`crate::gauge_spectrum`]; docs/theory.md section 12.8): what
+//! bin of Welch's segments ([`crate::gauge_spectrum`]; docs/theory.md sections 12.8 and 12.9): what
 //! `sph waves --split` prints.
 //!
 //! At each frequency `f_j` of a segment, gauge `g` at `x_g` sees the windowed transform
