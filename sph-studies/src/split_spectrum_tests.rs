@@ -49,6 +49,11 @@ fn a_sea_and_its_reflection_are_separated() {
     let target: f64 = (0..20_000)
         .map(|i| sea.density(lo + (i as f64 + 0.5) * (hi - lo) / 20_000.0) * (hi - lo) / 20_000.0)
         .sum();
+    // printed with `cargo test --release -p sph-studies --lib split_spectrum -- --nocapture`
+    eprintln!(
+        "incident band energy {:+.2} % of the target's, K_r = {kr:.4}",
+        100.0 * (mi / target - 1.0)
+    );
     assert!((mi / target - 1.0).abs() < 0.05, "{mi} against {target}");
     assert!((kr - 0.4).abs() < 0.02 * 0.4, "K_r = {kr} ({mi}, {mr})");
     // every bin of the band is resolved by these spacings (0.3, 0.45 and 0.75 m)
