@@ -58,6 +58,8 @@ def main():
     roll_deg = math.degrees(motion["roll"])
     print(f"roll amplitude {roll_deg:.3f} deg, roll/(k A_I) = {motion['roll'] / (k * amp_i):.3f},"
           f" at A = 0.012 m: {roll_deg * 0.012 / amp_i:.3f} deg")
+    print(f"fluid force on the body: horizontal {motion['fx']:.2f} N/m, vertical {motion['fz']:.2f} N/m,"
+          f" moment {motion['moment']:.3f} N m/m")
     print(f"fluid force on the body per A_I: horizontal {motion['fx'] / amp_i:.0f} N/m^2, vertical"
           f" {motion['fz'] / amp_i:.0f} N/m^2, moment {motion['moment'] / amp_i:.0f} N/m")
 
