@@ -30,7 +30,7 @@
 //! ([`super::normals::box_candidates`]).
 
 use super::geometry::{fill_box, lattice_count};
-use super::{normals, pad, WallBox};
+use super::{normals, pad, Case, WallBox};
 use std::f64::consts::PI;
 
 /// The rounding of a box's edges in one plane.
@@ -190,6 +190,17 @@ impl BoxShape {
         }
         normals::nearest_then_all(faces, dp)
     }
+}
+
+/// The wall boxes that displace the fluid boxes they lie in: those that float, and those with
+/// rounded edges (whose corners the fluid fills).
+pub(super) fn displacing_boxes(case: &Case, dim: usize) -> Vec<BoxShape> {
+    case.geometry
+        .walls
+        .iter()
+        .filter(|w| w.floating.is_some() || w.corner_radius.is_some())
+        .map(|w| BoxShape::of(w, dim))
+        .collect()
 }
 
 #[cfg(test)]

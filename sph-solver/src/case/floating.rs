@@ -59,17 +59,6 @@ fn floating_items<'a>(ck: &Checker<'_>, case: &'a Case, dim: usize) -> Result<Ve
     Ok(items)
 }
 
-/// The wall boxes that displace the fluid boxes they lie in: those that float, and those with
-/// rounded edges (whose corners the fluid fills).
-pub(super) fn displacing_boxes(case: &Case, dim: usize) -> Vec<BoxShape> {
-    case.geometry
-        .walls
-        .iter()
-        .filter(|w| w.floating.is_some() || w.corner_radius.is_some())
-        .map(|w| BoxShape::of(w, dim))
-        .collect()
-}
-
 /// The degree of freedom `name` in the solver's axes (in 2D `0` horizontal, `1` vertical,
 /// rotations about `2`); `None` for one a 2D body does not have.
 fn dof_of(name: DofName, dim: usize) -> Option<Dof> {

@@ -20,7 +20,7 @@ pub(super) fn build_fluid(
     g_down: f64,
     parts: &mut BuiltParticles,
 ) -> Result<(), CaseError> {
-    let displacing = super::floating::displacing_boxes(case, dim);
+    let displacing = super::box_shape::displacing_boxes(case, dim);
     for (i, fb) in case.geometry.fluid.iter().enumerate() {
         let start = parts.fluid_pos.len();
         fill_fluid_box(
